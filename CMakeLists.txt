@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(GaitSwarm VERSION 0.1.0 DESCRIPTION "Biped gait designer: IK-PSO inverse kinematics" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GAITSWARM_BUILD_TESTS "Build the Qt Test suites" ON)
+option(GAITSWARM_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark; KDL and pagmo2 for the peers)" OFF)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+qt_standard_project_setup()
+
+# Warnings for our own targets only (target-scoped, never CMAKE_CXX_FLAGS).
+add_library(gaitswarm_warnings INTERFACE)
+target_compile_options(gaitswarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(core)
+add_subdirectory(app)
+add_subdirectory(widgets)
+
+if(GAITSWARM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GAITSWARM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,9 @@
+# gaitswarm-cli: the headless face of the core.
+qt_add_executable(gaitswarm-cli
+    cli/main.cpp
+    cli/clioptions.h cli/clioptions.cpp
+    cli/solvecommand.h cli/solvecommand.cpp
+)
+target_include_directories(gaitswarm-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaitswarm-cli PRIVATE gaitswarm_core gaitswarm_warnings)
+target_compile_definitions(gaitswarm-cli PRIVATE GAITSWARM_VERSION="${PROJECT_VERSION}")

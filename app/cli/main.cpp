@@ -1,0 +1,44 @@
+// gaitswarm-cli: IK-PSO and gait generation without a GUI.
+
+#include "cli/clioptions.h"
+#include "cli/solvecommand.h"
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+int main(int argc, char* argv[])
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("gaitswarm-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(GAITSWARM_VERSION));
+    const QStringList args = QCoreApplication::arguments();
+    const QString command = args.size() > 1 ? args.at(1) : QString();
+    QTextStream err(stderr);
+    const QString usage = QStringLiteral(
+        "Usage: gaitswarm-cli COMMAND [options]\n\n"
+        "Commands:\n"
+        "  solve   inverse kinematics of one target (gaitswarm-cli solve --help)\n"
+        "  demo    the default robot's swing foot along one step\n\n"
+        "Exit codes: 0 converged, 1 not converged (result still printed), 2 bad input.\n");
+    try {
+        if (command == QLatin1String("solve"))
+            return gs::cli::runSolve(args);
+        if (command == QLatin1String("demo"))
+            return gs::cli::runDemo(args);
+        if (command == QLatin1String("--help") || command == QLatin1String("-h") || command == QLatin1String("help")) {
+            QTextStream(stdout) << usage;
+            return 0;
+        }
+        if (command == QLatin1String("--version")) {
+            QTextStream(stdout) << "gaitswarm-cli " << QCoreApplication::applicationVersion() << '\n';
+            return 0;
+        }
+        err << (command.isEmpty() ? QStringLiteral("gaitswarm-cli: no command given\n\n")
+                                  : QStringLiteral("gaitswarm-cli: unknown command \"%1\"\n\n").arg(command))
+            << usage;
+        return gs::cli::ExitBadInput;
+    } catch (const gs::cli::BadInput& e) {
+        err << "gaitswarm-cli: " << e.message << '\n';
+        return gs::cli::ExitBadInput;
+    }
+}

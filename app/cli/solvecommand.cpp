@@ -1,0 +1,200 @@
+#include "cli/solvecommand.h"
+
+#include "cli/clioptions.h"
+#include "ik/iksolver.h"
+#include "kinematics/bipedmodel.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <cmath>
+#include <numbers>
+
+namespace gs::cli {
+
+namespace {
+
+QTextStream& out()
+{
+    static QTextStream s(stdout);
+    return s;
+}
+
+Side parseStance(const QCommandLineParser& p)
+{
+    const QString v = p.value(QStringLiteral("stance"));
+    if (v == QLatin1String("left"))
+        return Side::Left;
+    if (v == QLatin1String("right"))
+        return Side::Right;
+    throw BadInput{QStringLiteral("--stance %1: expected left or right").arg(v)};
+}
+
+QJsonArray toJson(const Eigen::Vector2d& v) { return QJsonArray{v.x(), v.y()}; }
+
+}  // namespace
+
+int runSolve(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Solve inverse kinematics with IK-PSO: move a named point of the robot (and/or its centre of mass) to a "
+        "target, inside the joint limits.\nExit codes: 0 converged, 1 not converged (the best effort is still "
+        "printed), 2 bad input."));
+    p.addHelpOption();
+    p.addPositionalArgument(QStringLiteral("solve"), QStringLiteral("The command."));
+    addRobotOptions(p);
+    p.addOptions({
+        {QStringLiteral("point"),
+         QStringLiteral("The point to move (default: swing_foot for a biped, tip for a chain). Names: see docs/conventions.md."),
+         QStringLiteral("NAME")},
+        {QStringLiteral("target"), QStringLiteral("Target of --point in the world frame, metres."), QStringLiteral("X,Y")},
+        {QStringLiteral("com"), QStringLiteral("Target of the centre of mass, metres (eq. 15); with or without --target."), QStringLiteral("X,Y")},
+        {QStringLiteral("stance"), QStringLiteral("Biped: the stance foot, left (default) or right; its sole is at x = 0."),
+         QStringLiteral("SIDE"), QStringLiteral("left")},
+        {QStringLiteral("json"), QStringLiteral("Print one JSON object instead of text.")},
+    });
+    addPsoOptions(p);
+    p.process(arguments);  // --help and unknown options exit here
+    if (!p.positionalArguments().isEmpty() && p.positionalArguments().size() > 1)
+        throw BadInput{QStringLiteral("unexpected argument: %1").arg(p.positionalArguments().at(1))};
+
+    const RobotDescription robot = robotFrom(p);
+    const IkSettings settings = ikSettingsFrom(p);
+    const Side stance = parseStance(p);
+    const auto model = makeModel(robot, stance);
+
+    IkGoal goal;
+    QString pointName;
+    if (p.isSet(QStringLiteral("target"))) {
+        pointName = p.isSet(QStringLiteral("point")) ? p.value(QStringLiteral("point"))
+                    : robot.type == RobotType::Biped ? QStringLiteral("swing_foot")
+                                                     : QStringLiteral("tip");
+        goal.points.push_back({pointName, parsePoint(QStringLiteral("target"), p.value(QStringLiteral("target")))});
+    } else if (p.isSet(QStringLiteral("point"))) {
+        throw BadInput{QStringLiteral("--point %1 needs --target X,Y").arg(p.value(QStringLiteral("point")))};
+    }
+    if (p.isSet(QStringLiteral("com")))
+        goal.points.push_back({QStringLiteral("com"), parsePoint(QStringLiteral("com"), p.value(QStringLiteral("com")))});
+    if (goal.points.empty())
+        throw BadInput{QStringLiteral("nothing to solve: give --target X,Y (and --point NAME) or --com X,Y")};
+
+    IkSolver solver(model, settings);
+    const IkResult r = solver.solve(goal);
+    if (r.status == StopReason::InvalidInput)
+        throw BadInput{r.message};
+
+    const PointTarget& first = goal.points.front();
+    const double firstResidual = (r.achieved.front() - first.target).norm();
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonArray angles, names;
+        for (int i = 0; i < model->dof(); ++i) {
+            angles.append(r.angles[i] * 180.0 / std::numbers::pi);
+            names.append(model->joints()[size_t(i)].name);
+        }
+        QJsonArray goals;
+        for (size_t k = 0; k < goal.points.size(); ++k)
+            goals.append(QJsonObject{{QStringLiteral("point"), goal.points[k].point},
+                                     {QStringLiteral("target"), toJson(goal.points[k].target)},
+                                     {QStringLiteral("achieved"), toJson(r.achieved[k])},
+                                     {QStringLiteral("residual_m"), (r.achieved[k] - goal.points[k].target).norm()}});
+        const QJsonObject o{
+            {QStringLiteral("status"), toString(r.status)},
+            {QStringLiteral("robot"), robot.name},
+            {QStringLiteral("point_name"), first.point},
+            {QStringLiteral("point"), toJson(r.achieved.front())},
+            {QStringLiteral("target"), toJson(first.target)},
+            {QStringLiteral("residual_m"), r.residual},
+            {QStringLiteral("point_residual_m"), firstResidual},
+            {QStringLiteral("goals"), goals},
+            {QStringLiteral("joints"), names},
+            {QStringLiteral("angles_deg"), angles},
+            {QStringLiteral("com"), toJson(r.com)},
+            {QStringLiteral("fitness"), r.fitness},
+            {QStringLiteral("iterations"), r.iterations},
+            {QStringLiteral("evaluations"), double(r.evaluations)},
+            {QStringLiteral("refinements"), r.refinements},
+            {QStringLiteral("time_ms"), r.timeMs},
+            {QStringLiteral("tolerance_m"), settings.tolerance},
+            {QStringLiteral("seed"), QString::number(settings.pso.seed)},
+        };
+        out() << QJsonDocument(o).toJson(QJsonDocument::Compact) << '\n';
+    } else {
+        out() << "status      " << toString(r.status) << '\n';
+        out() << "robot       " << robot.name
+              << (robot.type == RobotType::Biped ? QStringLiteral(" (stance %1)").arg(sideName(stance)) : QString()) << '\n';
+        for (size_t k = 0; k < goal.points.size(); ++k)
+            out() << QStringLiteral("%1  target (%2, %3) m, achieved (%4, %5) m, residual %6 m\n")
+                         .arg(goal.points[k].point, -10)
+                         .arg(goal.points[k].target.x(), 0, 'f', 6).arg(goal.points[k].target.y(), 0, 'f', 6)
+                         .arg(r.achieved[k].x(), 0, 'f', 6).arg(r.achieved[k].y(), 0, 'f', 6)
+                         .arg((r.achieved[k] - goal.points[k].target).norm(), 0, 'g', 3);
+        out() << "angles_deg ";
+        for (int i = 0; i < model->dof(); ++i)
+            out() << ' ' << model->joints()[size_t(i)].name << '=' << formatDeg(r.angles[i]);
+        out() << '\n';
+        out() << QStringLiteral("solver      %1 iterations, %2 evaluations, %3 refinements, %4 ms\n")
+                     .arg(r.iterations).arg(r.evaluations).arg(r.refinements).arg(r.timeMs, 0, 'f', 2);
+    }
+    out().flush();
+    return r.converged() ? ExitConverged : ExitNotConverged;
+}
+
+int runDemo(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Demonstration on the robot (default: the built-in biped): the swing foot follows one step with its sole "
+        "level, the torso upright and the COM held above the stance foot, frame by frame, each frame warm-started "
+        "from the previous one."));
+    p.addHelpOption();
+    p.addPositionalArgument(QStringLiteral("demo"), QStringLiteral("The command."));
+    addRobotOptions(p);
+    addPsoOptions(p);
+    p.process(arguments);
+    const RobotDescription robot = robotFrom(p);
+    if (robot.type != RobotType::Biped)
+        throw BadInput{QStringLiteral("demo needs a biped robot; %1 is a chain").arg(robot.name)};
+    const IkSettings settings = ikSettingsFrom(p);
+    const auto model = makeModel(robot, Side::Left);
+    IkSolver solver(model, settings);
+
+    const double step = 0.06, lift = 0.02;
+    // Keep the COM where a slight crouch puts it, above the stance foot: the other goals fix the rest.
+    Eigen::VectorXd crouch(BipedModel::kDof);
+    crouch << 0.35, -0.7, 0.35, 0.35, -0.7, 0.35;
+    const Eigen::Vector2d com(0.01, model->pose(crouch).com().y());
+    out() << "GaitSwarm demo: " << robot.name << ", stance left, right foot steps " << step << " m forward, lift "
+          << lift << " m\n";
+    out() << QStringLiteral("%1 %2 %3 %4 %5 %6\n").arg("frame", 5).arg("target x,y (m)", 18).arg("residual (m)", 13)
+                 .arg("status", 15).arg("evals", 6).arg("angles (deg): left hip knee ankle, right hip knee ankle");
+    Eigen::VectorXd previous = crouch;
+    bool all = true;
+    const int frames = 11;
+    for (int f = 0; f < frames; ++f) {
+        const double s = double(f) / (frames - 1);
+        const Eigen::Vector2d target(-step / 2 + step * s, lift * std::sin(std::numbers::pi * s));
+        IkGoal goal;
+        goal.points.push_back({QStringLiteral("swing_foot"), target});
+        goal.angles.push_back({QStringLiteral("swing_sole"), 0.0});
+        goal.angles.push_back({QStringLiteral("torso_pitch"), 0.0});
+        goal.points.push_back({QStringLiteral("com"), com});
+        goal.reference = previous;
+        goal.referenceWeight = 1e-6;
+        const IkResult r = solver.solve(goal, {}, &previous);
+        all = all && r.converged();
+        previous = r.angles;
+        QString angles;
+        for (int i = 0; i < model->dof(); ++i)
+            angles += QStringLiteral(" %1").arg(formatDeg(r.angles[i], 1), 6);
+        out() << QStringLiteral("%1 %2 %3 %4 %5 %6\n").arg(f, 5)
+                     .arg(QStringLiteral("%1,%2").arg(target.x(), 0, 'f', 4).arg(target.y(), 0, 'f', 4), 18)
+                     .arg(r.residual, 13, 'g', 3).arg(toString(r.status), 15).arg(r.evaluations, 6).arg(angles);
+    }
+    out().flush();
+    return all ? ExitConverged : ExitNotConverged;
+}
+
+}  // namespace gs::cli

@@ -1,0 +1,29 @@
+#pragma once
+
+#include "pso/psosettings.h"
+
+namespace gs {
+
+struct IkSettings {
+    PsoSettings pso = defaultPso();
+    double tolerance = 1e-6;       ///< m: every point goal within this distance means converged
+    double angleTolerance = 1e-4;  ///< rad: every angle goal within this means converged
+    /// Polish the swarm's best with bounded damped least squares (Levenberg-Marquardt inside the joint
+    /// limits). On by default: see BENCHMARKS.md (pure PSO against PSO + refinement).
+    bool refine = true;
+    double refineBelow = 0.02;   ///< m: refine once the best's fitness is under (refineBelow^2 * sum of weights)
+    int refineEvery = 5;         ///< at most one refinement per this many iterations
+    int refineMaxIterations = 40;
+
+    static PsoSettings defaultPso()
+    {
+        PsoSettings s;
+        s.stallIterations = 200;
+        s.restarts = 2;
+        return s;
+    }
+    /// Empty when valid, otherwise a message naming the setting, its value and the reason.
+    QString validate() const;
+};
+
+}  // namespace gs

@@ -1,0 +1,148 @@
+#include "ik/iksolver.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace gs {
+
+QString IkSettings::validate() const
+{
+    if (QString e = pso.validate(); !e.isEmpty())
+        return e;
+    auto bad = [](const char* field, double v, const char* why) {
+        return QStringLiteral("IK setting %1 = %2: %3").arg(QLatin1String(field)).arg(v).arg(QLatin1String(why));
+    };
+    if (!std::isfinite(tolerance) || tolerance <= 0.0)
+        return bad("tolerance", tolerance, "must be > 0 (metres)");
+    if (!std::isfinite(angleTolerance) || angleTolerance <= 0.0)
+        return bad("angle_tolerance", angleTolerance, "must be > 0 (radians)");
+    if (!std::isfinite(refineBelow) || refineBelow <= 0.0)
+        return bad("refine_below", refineBelow, "must be > 0 (metres)");
+    if (refineEvery < 1)
+        return bad("refine_every", refineEvery, "must be at least 1");
+    if (refineMaxIterations < 1)
+        return bad("refine_iterations", refineMaxIterations, "must be at least 1");
+    return QString();
+}
+
+/// Runs the local refinement between swarm iterations and once more before the swarm gives up.
+class IkSolver::Hook final : public SwarmHook {
+public:
+    explicit Hook(IkSolver& s) : m_s(s) {}
+    int refinements = 0;
+    bool solved = false;  ///< a refinement met the tolerances: m_s.m_x holds that pose
+
+    bool afterIteration(Swarm& swarm) override
+    {
+        if (!m_s.m_settings.refine || !swarm.bestImprovedLastStep())
+            return false;
+        if (m_lastIteration >= 0 && swarm.iteration() - m_lastIteration < m_s.m_settings.refineEvery)
+            return false;
+        const double threshold = m_s.m_settings.refineBelow * m_s.m_settings.refineBelow * m_s.m_problem.weightSum();
+        if (swarm.bestFitness() > threshold)
+            return false;
+        return refineBest(swarm);
+    }
+    bool beforeGivingUp(Swarm& swarm) override
+    {
+        if (!m_s.m_settings.refine || m_lastIteration == swarm.iteration())
+            return false;
+        return refineBest(swarm);
+    }
+
+private:
+    bool refineBest(Swarm& swarm)
+    {
+        m_lastIteration = swarm.iteration();
+        ++refinements;
+        m_s.m_x = swarm.bestPosition();
+        m_s.m_refiner->refine(m_s.m_x, m_s.m_settings.refineMaxIterations);
+        const auto [dist, ang] = m_s.m_problem.residuals(m_s.m_x);
+        solved = m_s.m_problem.withinTolerance(dist, ang);
+        // With a reference pull the exact pose may score worse than the swarm's compromise; it is the answer
+        // all the same (targets first), and the swarm keeps searching from its own best otherwise.
+        swarm.offerBest(m_s.m_x, m_s.m_problem.fitnessOf(m_s.m_x), 0);
+        return solved;
+    }
+    IkSolver& m_s;
+    int m_lastIteration = -1;
+};
+
+IkSolver::IkSolver(std::shared_ptr<const KinematicModel> model, const IkSettings& settings)
+    : m_model(std::move(model))
+    , m_settings(settings)
+    , m_settingsError(settings.validate())
+    , m_problem(m_model, settings.pso.particles)
+{
+    // Convergence is judged on the residuals (IkSettings::tolerance), never on a raw fitness value.
+    m_settings.pso.targetFitness = -std::numeric_limits<double>::infinity();
+    m_problem.setTolerances(m_settings.tolerance, m_settings.angleTolerance);
+    m_swarm = std::make_unique<Swarm>(m_problem, m_settings.pso);
+    m_x.resize(m_model->dof());
+}
+
+void IkSolver::setSeed(std::uint64_t seed)
+{
+    if (seed == m_settings.pso.seed)
+        return;
+    m_settings.pso.seed = seed;
+    m_swarm = std::make_unique<Swarm>(m_problem, m_settings.pso);
+}
+
+IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Eigen::VectorXd* warmStart)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    IkResult r;
+    QString error = m_settingsError;
+    if (error.isEmpty())
+        error = m_swarm->error();
+    if (error.isEmpty())
+        error = m_problem.setGoal(goal);
+    if (error.isEmpty() && warmStart) {
+        if (warmStart->size() != m_model->dof())
+            error = QStringLiteral("warm start has %1 angles, the robot has %2 joints")
+                        .arg(warmStart->size()).arg(m_model->dof());
+        else if (!warmStart->allFinite())
+            error = QStringLiteral("warm start has a non-finite angle");
+    }
+    if (!error.isEmpty()) {
+        r.status = StopReason::InvalidInput;
+        r.message = error;
+        return r;
+    }
+    if (!m_refiner)
+        m_refiner = std::make_unique<Refiner>(m_problem);
+    m_problem.resetEvaluationCount();
+
+    Hook hook(*this);
+    const PsoResult pr = m_swarm->run(control, &hook, warmStart);
+
+    r.angles = hook.solved ? m_x : pr.best;
+    r.fitness = hook.solved ? m_problem.fitnessOf(m_x) : pr.bestFitness;
+    r.iterations = pr.iterations;
+    r.refinements = hook.refinements;
+    r.history = pr.history;
+    const auto [dist, ang] = m_problem.residuals(r.angles);
+    r.residual = dist;
+    r.angleResidual = ang;
+    const BatchWorkspace& ws = m_problem.singleWorkspace();
+    for (int row : m_problem.pointRows())
+        r.achieved.emplace_back(ws.px(row, 0), ws.py(row, 0));
+    for (int row : m_problem.angleRows())
+        r.achievedAngles.push_back(ws.angles(row, 0));
+    r.com = {ws.px(m_model->comIndex(), 0), ws.py(m_model->comIndex(), 0)};
+    // Honesty: the status says converged only when the residuals really are within the tolerances.
+    const bool within = m_problem.withinTolerance(dist, ang);
+    if (pr.reason == StopReason::Converged && !within)
+        r.status = StopReason::MaxIterations;
+    else if (within && pr.reason != StopReason::Cancelled)
+        r.status = StopReason::Converged;
+    else
+        r.status = pr.reason;
+    r.evaluations = m_problem.evaluationCount();
+    r.timeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace gs

@@ -1,0 +1,113 @@
+#include "ik/refiner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gs {
+
+namespace {
+constexpr double kStep = 1e-6;  // rad, central-difference step
+}
+
+Refiner::Refiner(IkProblem& problem)
+    : m_problem(problem)
+{
+    resize();
+}
+
+void Refiner::resize()
+{
+    m_n = m_problem.dimension();
+    m_m = m_problem.residualSize();
+    for (Eigen::VectorXd* v : {&m_r, &m_rTrial, &m_rPlus, &m_rMinus})
+        v->resize(m_m);
+    for (Eigen::VectorXd* v : {&m_g, &m_gMasked, &m_dx, &m_xTrial})
+        v->resize(m_n);
+    m_J.resize(m_m, m_n);
+    m_JtJ.resize(m_n, m_n);
+    m_A.resize(m_n, m_n);
+    m_cols.resize(m_n, 2 * m_n);
+    m_ldlt = Eigen::LDLT<Eigen::MatrixXd>(m_n);
+}
+
+double Refiner::costAt(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r)
+{
+    m_problem.evaluateModel(x);
+    m_problem.residualsOf(0, r);
+    return r.squaredNorm();
+}
+
+void Refiner::jacobian(const Eigen::Ref<const Eigen::VectorXd>& x)
+{
+    for (int j = 0; j < m_n; ++j) {
+        m_cols.col(2 * j) = x;
+        m_cols.col(2 * j + 1) = x;
+        m_cols(j, 2 * j) += kStep;
+        m_cols(j, 2 * j + 1) -= kStep;
+    }
+    m_problem.evaluateModel(m_cols);
+    for (int j = 0; j < m_n; ++j) {
+        m_problem.residualsOf(2 * j, m_rPlus);
+        m_problem.residualsOf(2 * j + 1, m_rMinus);
+        m_J.col(j) = (m_rPlus - m_rMinus) / (2.0 * kStep);
+    }
+}
+
+Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIterations)
+{
+    if (m_m != m_problem.residualSize() || m_n != m_problem.dimension())
+        resize();  // the goal changed shape since construction
+    const Eigen::VectorXd& lb = m_problem.lowerBounds();
+    const Eigen::VectorXd& ub = m_problem.upperBounds();
+    Outcome out;
+    double cost = costAt(x, m_r);
+    double lambda = 1e-3;
+    bool done = false;
+    for (int it = 0; it < maxIterations && !done; ++it) {
+        out.iterations = it + 1;
+        const auto [dist, ang] = m_problem.residuals(x);
+        if (m_problem.withinTolerance(dist, ang))
+            break;
+        jacobian(x);
+        m_JtJ.noalias() = m_J.transpose() * m_J;
+        m_g.noalias() = m_J.transpose() * m_r;
+        bool accepted = false;
+        for (int tries = 0; tries < 12 && !accepted; ++tries) {
+            m_A = m_JtJ;
+            m_A.diagonal() += lambda * (m_JtJ.diagonal().array() + 1e-9).matrix();
+            Eigen::VectorXd& g = m_gMasked;
+            g = -m_g;
+            for (int j = 0; j < m_n; ++j) {
+                const bool atLow = x[j] <= lb[j] && m_g[j] > 0.0;
+                const bool atHigh = x[j] >= ub[j] && m_g[j] < 0.0;
+                if (atLow || atHigh) {  // hold this joint on its limit
+                    m_A.row(j).setZero();
+                    m_A.col(j).setZero();
+                    m_A(j, j) = 1.0;
+                    g[j] = 0.0;
+                }
+            }
+            m_ldlt.compute(m_A);
+            m_dx = m_ldlt.solve(g);
+            m_xTrial = (x + m_dx).cwiseMax(lb).cwiseMin(ub);
+            const double trial = costAt(m_xTrial, m_rTrial);
+            if (trial < cost) {
+                const double gain = cost - trial;
+                x = m_xTrial;
+                m_r = m_rTrial;
+                cost = trial;
+                lambda = std::max(lambda * 0.1, 1e-12);
+                accepted = true;
+                done = gain <= 1e-15 * cost;  // at a (possibly constrained) minimum
+            } else {
+                lambda *= 10.0;
+            }
+        }
+        if (!accepted)
+            break;
+    }
+    out.fitness = cost;
+    return out;
+}
+
+}  // namespace gs

@@ -1,0 +1,38 @@
+#pragma once
+// Bounded damped least squares (Levenberg-Marquardt with Marquardt scaling) inside the joint limits:
+// polishes a pose the swarm found. Joints on a limit that the gradient pushes outward are held.
+// It minimises the targets' residuals only: the reference pull has chosen the solution branch through the
+// swarm, and damped steps stay near the starting pose, so the pull never trades accuracy for closeness.
+
+#include "ik/ikproblem.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+namespace gs {
+
+class Refiner {
+public:
+    explicit Refiner(IkProblem& problem);  ///< allocates every buffer for the problem's current goal size
+
+    struct Outcome {
+        double fitness = 0.0;
+        int iterations = 0;
+    };
+    /// Improves `x` in place (its target residuals never worse than they came in), within the bounds.
+    /// Returns the targets' cost |r|^2. Allocates nothing.
+    Outcome refine(Eigen::Ref<Eigen::VectorXd> x, int maxIterations);
+
+private:
+    void resize();
+    double costAt(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r);
+    void jacobian(const Eigen::Ref<const Eigen::VectorXd>& x);
+
+    IkProblem& m_problem;
+    int m_n = 0, m_m = 0;
+    Eigen::VectorXd m_r, m_rTrial, m_g, m_gMasked, m_dx, m_xTrial, m_rPlus, m_rMinus;
+    Eigen::MatrixXd m_J, m_JtJ, m_A, m_cols;
+    Eigen::LDLT<Eigen::MatrixXd> m_ldlt;
+};
+
+}  // namespace gs

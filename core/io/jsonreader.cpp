@@ -1,0 +1,166 @@
+#include "io/jsonreader.h"
+
+#include <QJsonDocument>
+#include <QJsonParseError>
+
+#include <cmath>
+
+namespace gs {
+
+std::optional<QJsonObject> JsonReader::parse(const QByteArray& data)
+{
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(data, &pe);
+    if (pe.error != QJsonParseError::NoError) {
+        const QByteArray before = data.left(pe.offset);
+        const qsizetype line = before.count('\n') + 1;
+        const qsizetype col = pe.offset - (before.lastIndexOf('\n') + 1) + 1;
+        m_error = QStringLiteral("%1: line %2, column %3: invalid JSON: %4")
+                      .arg(m_file).arg(line).arg(col).arg(pe.errorString());
+        return std::nullopt;
+    }
+    if (!doc.isObject()) {
+        m_error = QStringLiteral("%1: the document must be a JSON object").arg(m_file);
+        return std::nullopt;
+    }
+    return doc.object();
+}
+
+QString JsonReader::describe(const QJsonValue& v)
+{
+    switch (v.type()) {
+    case QJsonValue::Undefined: return QStringLiteral("(missing)");
+    case QJsonValue::Null: return QStringLiteral("null");
+    case QJsonValue::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+    case QJsonValue::Double: return QString::number(v.toDouble(), 'g', 17);
+    case QJsonValue::String: return u'"' + v.toString() + u'"';
+    case QJsonValue::Array: return QStringLiteral("[array of %1]").arg(v.toArray().size());
+    case QJsonValue::Object: return QStringLiteral("{object}");
+    }
+    return QString();
+}
+
+void JsonReader::fail(const QString& path, const QString& valueText, const QString& reason)
+{
+    if (m_error.isEmpty())
+        m_error = QStringLiteral("%1: %2 = %3: %4").arg(m_file, m_base.isEmpty() ? path : join(m_base, path), valueText, reason);
+}
+
+void JsonReader::onlyKeys(const QJsonObject& o, const QString& path, std::initializer_list<const char*> allowed)
+{
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        bool known = false;
+        for (const char* a : allowed)
+            known = known || it.key() == QLatin1String(a);
+        if (!known) {
+            QStringList names;
+            for (const char* a : allowed)
+                names << QString::fromLatin1(a);
+            fail(join(path, it.key()), it.value(),
+                 QStringLiteral("unknown field (expected one of: %1)").arg(names.join(QStringLiteral(", "))));
+            return;
+        }
+    }
+}
+
+QJsonValue JsonReader::require(const QJsonObject& o, const char* key, const QString& path)
+{
+    const QJsonValue v = o.value(QLatin1String(key));
+    if (v.isUndefined())
+        fail(join(path, QString::fromLatin1(key)), v, QStringLiteral("required field is missing"));
+    return v;
+}
+
+QJsonObject JsonReader::object(const QJsonObject& o, const char* key, const QString& path)
+{
+    const QJsonValue v = require(o, key, path);
+    if (!ok())
+        return {};
+    if (!v.isObject())
+        fail(join(path, QString::fromLatin1(key)), v, QStringLiteral("must be an object"));
+    return v.toObject();
+}
+
+QJsonArray JsonReader::array(const QJsonObject& o, const char* key, const QString& path)
+{
+    const QJsonValue v = require(o, key, path);
+    if (!ok())
+        return {};
+    if (!v.isArray())
+        fail(join(path, QString::fromLatin1(key)), v, QStringLiteral("must be an array"));
+    return v.toArray();
+}
+
+QString JsonReader::string(const QJsonObject& o, const char* key, const QString& path)
+{
+    const QJsonValue v = require(o, key, path);
+    if (!ok())
+        return {};
+    if (!v.isString())
+        fail(join(path, QString::fromLatin1(key)), v, QStringLiteral("must be a string"));
+    return v.toString();
+}
+
+double JsonReader::numberAt(const QJsonValue& v, const QString& path)
+{
+    if (!ok())
+        return std::nan("");
+    if (!v.isDouble()) {
+        fail(path, v, QStringLiteral("must be a number"));
+        return std::nan("");
+    }
+    const double d = v.toDouble();
+    if (!std::isfinite(d)) {
+        fail(path, v, QStringLiteral("must be a finite number"));
+        return std::nan("");
+    }
+    return d;
+}
+
+double JsonReader::number(const QJsonObject& o, const char* key, const QString& path)
+{
+    const QJsonValue v = require(o, key, path);
+    return numberAt(v, join(path, QString::fromLatin1(key)));
+}
+
+std::optional<double> JsonReader::optionalNumber(const QJsonObject& o, const char* key, const QString& path)
+{
+    if (!o.contains(QLatin1String(key)))
+        return std::nullopt;
+    return number(o, key, path);
+}
+
+int JsonReader::integer(const QJsonObject& o, const char* key, const QString& path)
+{
+    const double d = number(o, key, path);
+    if (!ok())
+        return 0;
+    if (d != std::floor(d) || std::abs(d) > 1e9) {
+        fail(join(path, QString::fromLatin1(key)), QString::number(d, 'g', 17), QStringLiteral("must be an integer"));
+        return 0;
+    }
+    return int(d);
+}
+
+double JsonReader::positive(double v, const QString& path)
+{
+    if (ok() && !(v > 0.0))
+        fail(path, QString::number(v, 'g', 17), QStringLiteral("must be > 0"));
+    return v;
+}
+
+double JsonReader::nonNegative(double v, const QString& path)
+{
+    if (ok() && !(v >= 0.0))
+        fail(path, QString::number(v, 'g', 17), QStringLiteral("must be >= 0"));
+    return v;
+}
+
+double JsonReader::inRange(double v, double lo, double hi, const QString& path, const QString& unit)
+{
+    if (ok() && !(v >= lo && v <= hi))
+        fail(path, QString::number(v, 'g', 17), QStringLiteral("must lie in [%1, %2] %3").arg(lo).arg(hi).arg(unit));
+    return v;
+}
+
+}  // namespace gs

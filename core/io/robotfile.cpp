@@ -1,0 +1,334 @@
+#include "io/robotfile.h"
+
+#include "io/jsonreader.h"
+#include "kinematics/chainmodel.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+#include <cmath>
+#include <numbers>
+
+namespace gs {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+JointSpec readJoint(JsonReader& r, const QJsonObject& o, const QString& path, const QString& defaultName)
+{
+    r.onlyKeys(o, path, {"name", "min_deg", "max_deg"});
+    JointSpec j;
+    j.name = defaultName.isEmpty() ? r.string(o, "name", path) : defaultName;
+    if (r.ok() && j.name.trimmed().isEmpty())
+        r.fail(JsonReader::join(path, QStringLiteral("name")), o.value(QLatin1String("name")), QStringLiteral("must not be empty"));
+    const double lo = r.inRange(r.number(o, "min_deg", path), -360.0, 360.0, JsonReader::join(path, QStringLiteral("min_deg")), QStringLiteral("degrees"));
+    const double hi = r.inRange(r.number(o, "max_deg", path), -360.0, 360.0, JsonReader::join(path, QStringLiteral("max_deg")), QStringLiteral("degrees"));
+    if (r.ok() && lo > hi)
+        r.fail(JsonReader::join(path, QStringLiteral("min_deg")), QString::number(lo, 'g', 17),
+               QStringLiteral("must be <= max_deg (%1)").arg(hi));
+    j.minRad = lo * kDeg;
+    j.maxRad = hi * kDeg;
+    return j;
+}
+
+Segment readSegment(JsonReader& r, const QJsonObject& root, const char* key)
+{
+    const QString path = QString::fromLatin1(key);
+    const QJsonObject o = r.object(root, key, QString());
+    r.onlyKeys(o, path, {"length", "mass", "com"});
+    Segment s;
+    s.length = r.positive(r.number(o, "length", path), JsonReader::join(path, QStringLiteral("length")));
+    s.mass = r.nonNegative(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
+    s.comOffset = r.number(o, "com", path);
+    return s;
+}
+
+Eigen::Vector2d readVector2(JsonReader& r, const QJsonObject& o, const char* key, const QString& path)
+{
+    const QString p = JsonReader::join(path, QString::fromLatin1(key));
+    const QJsonArray a = r.array(o, key, path);
+    if (r.ok() && a.size() != 2)
+        r.fail(p, QJsonValue(a), QStringLiteral("must be [x, y] (two numbers, metres)"));
+    if (!r.ok())
+        return Eigen::Vector2d::Zero();
+    return {r.numberAt(a[0], JsonReader::index(p, 0)), r.numberAt(a[1], JsonReader::index(p, 1))};
+}
+
+std::vector<PointMass> readPointMasses(JsonReader& r, const QJsonObject& root, const QStringList& points)
+{
+    std::vector<PointMass> out;
+    if (!root.contains(QLatin1String("point_masses")))
+        return out;
+    const QJsonArray a = r.array(root, "point_masses", QString());
+    for (qsizetype i = 0; r.ok() && i < a.size(); ++i) {
+        const QString path = JsonReader::index(QStringLiteral("point_masses"), i);
+        if (!a[i].isObject()) {
+            r.fail(path, a[i], QStringLiteral("must be an object"));
+            break;
+        }
+        const QJsonObject o = a[i].toObject();
+        r.onlyKeys(o, path, {"name", "at", "mass"});
+        PointMass pm;
+        pm.name = r.string(o, "name", path);
+        pm.at = r.string(o, "at", path);
+        if (r.ok() && (!points.contains(pm.at) || pm.at == QLatin1String("com")))
+            r.fail(JsonReader::join(path, QStringLiteral("at")), o.value(QLatin1String("at")),
+                   QStringLiteral("unknown point (expected one of: %1)").arg(points.mid(0, points.size() - 1).join(QStringLiteral(", "))));
+        pm.mass = r.nonNegative(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
+        out.push_back(pm);
+    }
+    return out;
+}
+
+void readCalibration(JsonReader& r, const QJsonObject& root, const std::vector<JointInfo>& joints,
+                     std::vector<ServoCalibration>& out)
+{
+    if (!root.contains(QLatin1String("calibration")))
+        return;
+    const QJsonArray a = r.array(root, "calibration", QString());
+    for (qsizetype i = 0; r.ok() && i < a.size(); ++i) {
+        const QString path = JsonReader::index(QStringLiteral("calibration"), i);
+        if (!a[i].isObject()) {
+            r.fail(path, a[i], QStringLiteral("must be an object"));
+            break;
+        }
+        const QJsonObject o = a[i].toObject();
+        r.onlyKeys(o, path, {"joint", "servo_id", "offset_deg", "direction", "min_deg", "max_deg"});
+        ServoCalibration c;
+        c.joint = r.string(o, "joint", path);
+        const auto known = std::find_if(joints.begin(), joints.end(), [&](const JointInfo& j) { return j.name == c.joint; });
+        if (r.ok() && known == joints.end())
+            r.fail(JsonReader::join(path, QStringLiteral("joint")), o.value(QLatin1String("joint")), QStringLiteral("no joint of that name"));
+        for (const ServoCalibration& prev : out)
+            if (r.ok() && prev.joint == c.joint)
+                r.fail(JsonReader::join(path, QStringLiteral("joint")), o.value(QLatin1String("joint")), QStringLiteral("calibrated twice"));
+        c.servoId = r.integer(o, "servo_id", path);
+        if (r.ok() && (c.servoId < 0 || c.servoId > 253))
+            r.fail(JsonReader::join(path, QStringLiteral("servo_id")), o.value(QLatin1String("servo_id")), QStringLiteral("must lie in [0, 253]"));
+        c.offsetRad = r.inRange(r.number(o, "offset_deg", path), -360.0, 360.0, JsonReader::join(path, QStringLiteral("offset_deg")), QStringLiteral("degrees")) * kDeg;
+        c.direction = r.integer(o, "direction", path);
+        if (r.ok() && c.direction != 1 && c.direction != -1)
+            r.fail(JsonReader::join(path, QStringLiteral("direction")), o.value(QLatin1String("direction")), QStringLiteral("must be 1 or -1"));
+        const JointSpec lim = readJoint(r, QJsonObject{{QStringLiteral("min_deg"), o.value(QLatin1String("min_deg"))},
+                                                        {QStringLiteral("max_deg"), o.value(QLatin1String("max_deg"))}},
+                                        path, QStringLiteral("calibration"));
+        c.minRad = lim.minRad;
+        c.maxRad = lim.maxRad;
+        out.push_back(c);
+    }
+}
+
+RobotDescription readChain(JsonReader& r, const QJsonObject& root)
+{
+    r.onlyKeys(root, QString(), {"format", "version", "name", "type", "source", "base", "links", "point_masses", "calibration"});
+    RobotDescription robot;
+    robot.type = RobotType::Chain;
+    ChainDescription& c = robot.chain;
+    c.base = root.contains(QLatin1String("base")) ? readVector2(r, root, "base", QString()) : Eigen::Vector2d::Zero();
+    const QJsonArray links = r.array(root, "links", QString());
+    if (r.ok() && links.isEmpty())
+        r.fail(QStringLiteral("links"), QJsonValue(links), QStringLiteral("a chain needs at least one link"));
+    for (qsizetype i = 0; r.ok() && i < links.size(); ++i) {
+        const QString path = JsonReader::index(QStringLiteral("links"), i);
+        if (!links[i].isObject()) {
+            r.fail(path, links[i], QStringLiteral("must be an object"));
+            break;
+        }
+        const QJsonObject o = links[i].toObject();
+        r.onlyKeys(o, path, {"length", "mass", "com", "joint"});
+        ChainLink l;
+        l.length = r.positive(r.number(o, "length", path), JsonReader::join(path, QStringLiteral("length")));
+        l.mass = r.nonNegative(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
+        l.comOffset = r.optionalNumber(o, "com", path).value_or(0.5 * l.length);
+        l.joint = readJoint(r, r.object(o, "joint", path), JsonReader::join(path, QStringLiteral("joint")), QString());
+        for (const ChainLink& prev : c.links)
+            if (r.ok() && prev.joint.name == l.joint.name)
+                r.fail(JsonReader::join(path, QStringLiteral("joint.name")), QJsonValue(l.joint.name), QStringLiteral("joint names must be unique"));
+        if (r.ok() && (l.joint.name == QLatin1String("base") || l.joint.name == QLatin1String("tip") || l.joint.name == QLatin1String("com")))
+            r.fail(JsonReader::join(path, QStringLiteral("joint.name")), QJsonValue(l.joint.name), QStringLiteral("is reserved for a point (base, tip, com)"));
+        c.links.push_back(l);
+    }
+    if (r.ok()) {
+        const ChainModel probe(c);
+        c.pointMasses = readPointMasses(r, root, probe.pointNames());
+        readCalibration(r, root, probe.joints(), robot.calibration);
+    }
+    return robot;
+}
+
+RobotDescription readBiped(JsonReader& r, const QJsonObject& root)
+{
+    r.onlyKeys(root, QString(), {"format", "version", "name", "type", "source", "torso", "thigh", "shank", "foot",
+                                 "joints", "point_masses", "calibration"});
+    RobotDescription robot;
+    robot.type = RobotType::Biped;
+    BipedDescription& b = robot.biped;
+    b.torso = readSegment(r, root, "torso");
+    b.thigh = readSegment(r, root, "thigh");
+    b.shank = readSegment(r, root, "shank");
+    const QJsonObject f = r.object(root, "foot", QString());
+    const QString fp = QStringLiteral("foot");
+    r.onlyKeys(f, fp, {"ankle_height", "heel", "toe", "mass", "com"});
+    b.foot.ankleHeight = r.positive(r.number(f, "ankle_height", fp), QStringLiteral("foot.ankle_height"));
+    b.foot.heel = r.nonNegative(r.number(f, "heel", fp), QStringLiteral("foot.heel"));
+    b.foot.toe = r.nonNegative(r.number(f, "toe", fp), QStringLiteral("foot.toe"));
+    if (r.ok() && b.foot.heel + b.foot.toe <= 0.0)
+        r.fail(QStringLiteral("foot.toe"), QString::number(b.foot.toe), QStringLiteral("the sole (heel + toe) must be longer than 0"));
+    b.foot.mass = r.nonNegative(r.number(f, "mass", fp), QStringLiteral("foot.mass"));
+    b.foot.com = readVector2(r, f, "com", fp);
+    const QJsonObject j = r.object(root, "joints", QString());
+    r.onlyKeys(j, QStringLiteral("joints"), {"hip", "knee", "ankle"});
+    b.hip = readJoint(r, r.object(j, "hip", QStringLiteral("joints")), QStringLiteral("joints.hip"), QStringLiteral("hip"));
+    b.knee = readJoint(r, r.object(j, "knee", QStringLiteral("joints")), QStringLiteral("joints.knee"), QStringLiteral("knee"));
+    b.ankle = readJoint(r, r.object(j, "ankle", QStringLiteral("joints")), QStringLiteral("joints.ankle"), QStringLiteral("ankle"));
+    if (r.ok()) {
+        const BipedModel probe(b, Side::Left);
+        b.pointMasses = readPointMasses(r, root, probe.pointNames());
+        readCalibration(r, root, probe.joints(), robot.calibration);
+    }
+    return robot;
+}
+
+QJsonArray vec(const Eigen::Vector2d& v) { return QJsonArray{v.x(), v.y()}; }
+QJsonObject jointJson(const JointSpec& j, bool withName)
+{
+    QJsonObject o{{QStringLiteral("min_deg"), j.minRad / kDeg}, {QStringLiteral("max_deg"), j.maxRad / kDeg}};
+    if (withName)
+        o.insert(QStringLiteral("name"), j.name);
+    return o;
+}
+QJsonObject segmentJson(const Segment& s)
+{
+    return {{QStringLiteral("length"), s.length}, {QStringLiteral("mass"), s.mass}, {QStringLiteral("com"), s.comOffset}};
+}
+}  // namespace
+
+RobotLoad parseRobot(const QJsonObject& root, const QString& fileLabel, const QString& path)
+{
+    JsonReader r(fileLabel, path);
+    RobotLoad out;
+    const QString format = r.string(root, "format", QString());
+    if (r.ok() && format != QLatin1String("gaitswarm-robot"))
+        r.fail(QStringLiteral("format"), QJsonValue(format), QStringLiteral("must be \"gaitswarm-robot\""));
+    const int version = r.integer(root, "version", QString());
+    if (r.ok() && version != kRobotFormatVersion)
+        r.fail(QStringLiteral("version"), QString::number(version),
+               QStringLiteral("unsupported version (this build reads version %1)").arg(kRobotFormatVersion));
+    const QString name = r.string(root, "name", QString());
+    const QString type = r.string(root, "type", QString());
+    if (r.ok() && root.contains(QLatin1String("source")) && !root.value(QLatin1String("source")).isString())
+        r.fail(QStringLiteral("source"), root.value(QLatin1String("source")), QStringLiteral("must be a string"));
+    RobotDescription robot;
+    if (r.ok()) {
+        if (type == QLatin1String("chain"))
+            robot = readChain(r, root);
+        else if (type == QLatin1String("biped"))
+            robot = readBiped(r, root);
+        else
+            r.fail(QStringLiteral("type"), QJsonValue(type), QStringLiteral("unknown robot type (expected \"chain\" or \"biped\")"));
+    }
+    if (!r.ok()) {
+        out.error = r.error();
+        return out;
+    }
+    robot.name = name;
+    robot.source = root.value(QLatin1String("source")).toString();
+    out.robot = std::move(robot);
+    return out;
+}
+
+RobotLoad parseRobot(const QByteArray& json, const QString& fileLabel)
+{
+    JsonReader r(fileLabel);
+    const std::optional<QJsonObject> root = r.parse(json);
+    if (!root)
+        return RobotLoad{std::nullopt, r.error()};
+    return parseRobot(*root, fileLabel, QString());
+}
+
+RobotLoad loadRobotFile(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return RobotLoad{std::nullopt, QStringLiteral("%1: cannot read: %2").arg(path, f.errorString())};
+    return parseRobot(f.readAll(), path);
+}
+
+RobotDescription defaultRobot()
+{
+    RobotLoad l = loadRobotFile(QString::fromLatin1(kDefaultRobotResource));
+    Q_ASSERT_X(l.robot, "defaultRobot", qPrintable(l.error));  // a build defect, caught by the tests
+    return *l.robot;
+}
+
+QJsonObject robotToJson(const RobotDescription& robot)
+{
+    QJsonObject o{{QStringLiteral("format"), QStringLiteral("gaitswarm-robot")},
+                  {QStringLiteral("version"), kRobotFormatVersion},
+                  {QStringLiteral("name"), robot.name}};
+    if (!robot.source.isEmpty())
+        o.insert(QStringLiteral("source"), robot.source);
+    std::vector<PointMass> pms;
+    if (robot.type == RobotType::Chain) {
+        o.insert(QStringLiteral("type"), QStringLiteral("chain"));
+        o.insert(QStringLiteral("base"), vec(robot.chain.base));
+        QJsonArray links;
+        for (const ChainLink& l : robot.chain.links)
+            links.append(QJsonObject{{QStringLiteral("length"), l.length}, {QStringLiteral("mass"), l.mass},
+                                     {QStringLiteral("com"), l.comOffset}, {QStringLiteral("joint"), jointJson(l.joint, true)}});
+        o.insert(QStringLiteral("links"), links);
+        pms = robot.chain.pointMasses;
+    } else {
+        const BipedDescription& b = robot.biped;
+        o.insert(QStringLiteral("type"), QStringLiteral("biped"));
+        o.insert(QStringLiteral("torso"), segmentJson(b.torso));
+        o.insert(QStringLiteral("thigh"), segmentJson(b.thigh));
+        o.insert(QStringLiteral("shank"), segmentJson(b.shank));
+        o.insert(QStringLiteral("foot"), QJsonObject{{QStringLiteral("ankle_height"), b.foot.ankleHeight},
+                                                     {QStringLiteral("heel"), b.foot.heel},
+                                                     {QStringLiteral("toe"), b.foot.toe},
+                                                     {QStringLiteral("mass"), b.foot.mass},
+                                                     {QStringLiteral("com"), vec(b.foot.com)}});
+        o.insert(QStringLiteral("joints"), QJsonObject{{QStringLiteral("hip"), jointJson(b.hip, false)},
+                                                       {QStringLiteral("knee"), jointJson(b.knee, false)},
+                                                       {QStringLiteral("ankle"), jointJson(b.ankle, false)}});
+        pms = b.pointMasses;
+    }
+    if (!pms.empty()) {
+        QJsonArray a;
+        for (const PointMass& pm : pms)
+            a.append(QJsonObject{{QStringLiteral("name"), pm.name}, {QStringLiteral("at"), pm.at}, {QStringLiteral("mass"), pm.mass}});
+        o.insert(QStringLiteral("point_masses"), a);
+    }
+    if (!robot.calibration.empty()) {
+        QJsonArray a;
+        for (const ServoCalibration& c : robot.calibration)
+            a.append(QJsonObject{{QStringLiteral("joint"), c.joint}, {QStringLiteral("servo_id"), c.servoId},
+                                 {QStringLiteral("offset_deg"), c.offsetRad / kDeg}, {QStringLiteral("direction"), c.direction},
+                                 {QStringLiteral("min_deg"), c.minRad / kDeg}, {QStringLiteral("max_deg"), c.maxRad / kDeg}});
+        o.insert(QStringLiteral("calibration"), a);
+    }
+    return o;
+}
+
+QString saveRobotFile(const RobotDescription& robot, const QString& path)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
+    f.write(QJsonDocument(robotToJson(robot)).toJson(QJsonDocument::Indented));
+    if (!f.commit())
+        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
+    return QString();
+}
+
+std::shared_ptr<const KinematicModel> makeModel(const RobotDescription& robot, Side stance, Eigen::Vector2d stanceFoot)
+{
+    if (robot.type == RobotType::Chain)
+        return std::make_shared<ChainModel>(robot.chain);
+    return std::make_shared<BipedModel>(robot.biped, stance, stanceFoot);
+}
+
+}  // namespace gs

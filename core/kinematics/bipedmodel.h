@@ -1,0 +1,42 @@
+#pragma once
+// The planar biped in the sagittal plane, rooted at its stance foot (the paper's "support leg is fixed").
+//
+// Angle conventions (see docs/conventions.md): all angles counter-clockwise positive seen from the
+// robot's left side, robot facing +x. At q = 0 the robot stands straight: legs vertical, torso upright,
+// feet flat. Hip: thigh relative to the torso axis (flexion, thigh forward, is positive). Knee: shank
+// relative to the thigh (flexion is negative). Ankle: sole relative to the shank's normal
+// (dorsiflexion, toes up, is positive). The stance sole is flat on the ground at `stanceFoot`.
+
+#include "kinematics/kinematicmodel.h"
+#include "kinematics/robotdescription.h"
+
+namespace gs {
+
+enum class Side { Left = 0, Right = 1 };
+inline Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
+QString sideName(Side s);
+
+/// Points: hip, torso_top, {stance,swing,left,right}_{knee,ankle,foot,toe,heel}, com.
+/// "foot" is the sole point under the ankle. Angles: torso_pitch (torso axis from vertical; 0 upright,
+/// positive leaning back), {left,right,stance,swing}_sole (sole from horizontal; 0 level).
+class BipedModel final : public KinematicModel {
+public:
+    static constexpr int kDof = 6;
+    enum Joint { LeftHip, LeftKnee, LeftAnkle, RightHip, RightKnee, RightAnkle };
+
+    BipedModel(BipedDescription description, Side stance, Eigen::Vector2d stanceFoot = {0.0, 0.0});
+
+    const BipedDescription& description() const { return m_desc; }
+    Side stance() const { return m_stance; }
+    Eigen::Vector2d stanceFoot() const { return m_stanceFoot; }
+
+    void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorkspace& ws) const override;
+
+private:
+    BipedDescription m_desc;
+    Side m_stance;
+    Eigen::Vector2d m_stanceFoot;
+    std::vector<std::pair<int, double>> m_extraMasses;  // (point row, kg)
+};
+
+}  // namespace gs

@@ -1,0 +1,61 @@
+#include "kinematics/chainmodel.h"
+
+namespace gs {
+
+ChainModel::ChainModel(ChainDescription description)
+    : m_desc(std::move(description))
+{
+    m_pointNames << QStringLiteral("base");
+    for (const ChainLink& l : m_desc.links) {
+        m_joints.push_back({l.joint.name, l.joint.minRad, l.joint.maxRad});
+        m_pointNames << l.joint.name;
+        m_angleNames << l.joint.name + QStringLiteral("_abs");
+        m_totalMass += l.mass;
+    }
+    m_pointNames << QStringLiteral("tip") << QStringLiteral("com");
+    for (const PointMass& pm : m_desc.pointMasses) {
+        m_extraMasses.emplace_back(pointIndex(pm.at), pm.mass);
+        m_totalMass += pm.mass;
+    }
+}
+
+void ChainModel::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorkspace& ws) const
+{
+    const int n = dof();
+    // Row k of px/py: 0 base, 1..n joints (joint j sits at the start of link j), n+1 tip, n+2 com.
+    ws.px.topRows(2).setConstant(m_desc.base.x());  // the base and the first joint coincide
+    ws.py.topRows(2).setConstant(m_desc.base.y());
+    auto comX = ws.px.row(n + 2);
+    auto comY = ws.py.row(n + 2);
+    comX.setZero();
+    comY.setZero();
+    for (int j = 0; j < n; ++j) {
+        if (j == 0)
+            ws.absAngle.row(0) = q.row(0).array();
+        else
+            ws.absAngle.row(j) = ws.absAngle.row(j - 1) + q.row(j).array();
+        ws.cosA.row(j) = ws.absAngle.row(j).cos();
+        ws.sinA.row(j) = ws.absAngle.row(j).sin();
+        const ChainLink& l = m_desc.links[size_t(j)];
+        ws.px.row(j + 2) = ws.px.row(j + 1) + l.length * ws.cosA.row(j);
+        ws.py.row(j + 2) = ws.py.row(j + 1) + l.length * ws.sinA.row(j);
+        if (l.mass > 0.0) {
+            comX += l.mass * (ws.px.row(j + 1) + l.comOffset * ws.cosA.row(j));
+            comY += l.mass * (ws.py.row(j + 1) + l.comOffset * ws.sinA.row(j));
+        }
+    }
+    for (const auto& [row, mass] : m_extraMasses) {
+        comX += mass * ws.px.row(row);
+        comY += mass * ws.py.row(row);
+    }
+    if (m_totalMass > 0.0) {
+        comX /= m_totalMass;
+        comY /= m_totalMass;
+    } else {
+        comX = ws.px.row(0);
+        comY = ws.py.row(0);
+    }
+    ws.angles.topRows(n) = ws.absAngle.topRows(n);
+}
+
+}  // namespace gs

@@ -1,0 +1,23 @@
+#pragma once
+// A planar serial chain of revolute joints (eq. 12): the first angle from the base's +x axis,
+// each next one relative to the previous link.
+
+#include "kinematics/kinematicmodel.h"
+#include "kinematics/robotdescription.h"
+
+namespace gs {
+
+/// Points: "base", then one per joint (its position, named after the joint), "tip", "com".
+/// Angles: "<joint>_abs" for each link (absolute direction of the link the joint drives).
+class ChainModel final : public KinematicModel {
+public:
+    explicit ChainModel(ChainDescription description);
+    const ChainDescription& description() const { return m_desc; }
+    void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorkspace& ws) const override;
+
+private:
+    ChainDescription m_desc;
+    std::vector<std::pair<int, double>> m_extraMasses;  // (point row, kg)
+};
+
+}  // namespace gs

@@ -1,0 +1,88 @@
+#pragma once
+// What a robot is, as read from a robot file: plain values, SI units, radians.
+
+#include <Eigen/Core>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace gs {
+
+struct JointSpec {
+    QString name;
+    double minRad = 0.0;
+    double maxRad = 0.0;
+};
+
+/// A mass fixed at a named point of the model (a servo body, a battery).
+struct PointMass {
+    QString name;
+    QString at;        ///< name of the model point it sits on
+    double mass = 0.0; ///< kg
+};
+
+/// One link of a plain serial chain: the joint at its start, then the link.
+struct ChainLink {
+    double length = 0.0;     ///< m, > 0
+    double mass = 0.0;       ///< kg, >= 0
+    double comOffset = 0.0;  ///< m from the joint along the link
+    JointSpec joint;
+};
+
+struct ChainDescription {
+    Eigen::Vector2d base = Eigen::Vector2d::Zero();  ///< m, world frame
+    std::vector<ChainLink> links;
+    std::vector<PointMass> pointMasses;
+};
+
+/// A straight segment: length along its axis, mass, COM offset along the axis from its proximal joint.
+struct Segment {
+    double length = 0.0;     ///< m
+    double mass = 0.0;       ///< kg
+    double comOffset = 0.0;  ///< m from the proximal joint
+};
+
+/// The foot: a flat sole under the ankle.
+struct FootSpec {
+    double ankleHeight = 0.0;  ///< m, ankle axis above the sole
+    double heel = 0.0;         ///< m, sole behind the ankle
+    double toe = 0.0;          ///< m, sole in front of the ankle
+    double mass = 0.0;         ///< kg
+    Eigen::Vector2d com = Eigen::Vector2d::Zero();  ///< m, (forward, up) from the sole point under the ankle
+};
+
+/// A planar biped in the sagittal plane: torso on the hip, two identical legs of hip, knee and ankle.
+/// Joint order everywhere: left_hip, left_knee, left_ankle, right_hip, right_knee, right_ankle.
+struct BipedDescription {
+    Segment torso;  ///< from the hip up
+    Segment thigh;  ///< hip to knee
+    Segment shank;  ///< knee to ankle
+    FootSpec foot;
+    JointSpec hip, knee, ankle;  ///< limits shared by both legs (names are per leg in the model)
+    std::vector<PointMass> pointMasses;
+};
+
+/// How a joint maps to a servo: servo_deg = offset_deg + direction * joint_deg,
+/// and the servo is never commanded outside [min, max] (joint angles, radians).
+struct ServoCalibration {
+    QString joint;
+    int servoId = 0;
+    double offsetRad = 0.0;
+    int direction = 1;
+    double minRad = 0.0;
+    double maxRad = 0.0;
+};
+
+enum class RobotType { Chain, Biped };
+
+struct RobotDescription {
+    QString name;
+    QString source;  ///< free text: where the numbers come from
+    RobotType type = RobotType::Chain;
+    ChainDescription chain;  ///< when type == Chain
+    BipedDescription biped;  ///< when type == Biped
+    std::vector<ServoCalibration> calibration;
+};
+
+}  // namespace gs

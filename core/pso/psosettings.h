@@ -1,0 +1,66 @@
+#pragma once
+// Settings of the inertia-weight PSO (eq. 9-10), with names for files and the command line.
+
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <optional>
+
+namespace gs {
+
+enum class InertiaMode {
+    Constant,      ///< w fixed
+    Linear,        ///< w from wStart to wEnd over the iteration budget (Shi and Eberhart: 0.9 -> 0.4)
+    Constriction,  ///< Clerc: v = chi (v + c1 r1 (p - x) + c2 r2 (g - x)), chi = 0.7298, c1 = c2 = 2.05
+};
+enum class Topology { Global, Ring, VonNeumann };
+enum class BoundHandling {
+    Clamp,    ///< put the coordinate on the bound and zero that velocity component (default)
+    Reflect,  ///< mirror the coordinate into the box and reverse that velocity component
+    Reseed,   ///< draw that coordinate anew, uniform in its range, and zero that velocity component
+};
+enum class StopReason { Converged, MaxIterations, Stalled, TimeBudget, Cancelled, InvalidInput };
+
+QString toString(InertiaMode m);
+QString toString(Topology t);
+QString toString(BoundHandling b);
+/// Stable names used in JSON and by the CLI: converged, max_iterations, stalled, time_budget, cancelled,
+/// invalid_input.
+QString toString(StopReason r);
+std::optional<InertiaMode> inertiaModeFromString(const QString& s);
+std::optional<Topology> topologyFromString(const QString& s);
+std::optional<BoundHandling> boundHandlingFromString(const QString& s);
+std::optional<StopReason> stopReasonFromString(const QString& s);
+
+struct PsoSettings {
+    int particles = 24;
+    int maxIterations = 5000;  ///< as in the paper
+    InertiaMode inertia = InertiaMode::Constant;
+    double w = 0.7298;       ///< Constant mode
+    double wStart = 0.9;     ///< Linear mode
+    double wEnd = 0.4;       ///< Linear mode
+    double chi = 0.7298;     ///< Constriction mode
+    double c1 = 1.49618;     ///< cognitive acceleration (Constriction mode: 2.05 when left at this default)
+    double c2 = 1.49618;     ///< social acceleration (Constriction mode: 2.05 when left at this default)
+    double vmaxFraction = 0.5;  ///< |v_d| <= vmaxFraction * (upper_d - lower_d)
+    Topology topology = Topology::Global;
+    int ringNeighbours = 1;  ///< Ring: neighbours on each side
+    BoundHandling bounds = BoundHandling::Clamp;
+    double targetFitness = 0.0;  ///< stop when the best fitness <= this
+    int stallIterations = 0;     ///< stop after this many iterations without gain (0: never)
+    int restarts = 0;            ///< on a stall, scatter the swarm anew (keeping the best) up to this many times
+    double stallTolerance = 1e-9;  ///< a gain counts when f_new < f_old * (1 - stallTolerance)
+    double timeBudgetMs = 0.0;   ///< stop after this wall time (0: no budget)
+    std::uint64_t seed = 1;
+    double warmFraction = 0.5;   ///< with a warm start: share of the swarm seeded around the pose
+    double warmSpread = 0.05;    ///< with a warm start: half-width around the pose, as a fraction of each range
+
+    /// The effective accelerations (Constriction with the default c1/c2 uses Clerc's 2.05).
+    double effectiveC1() const;
+    double effectiveC2() const;
+    /// Empty when valid, otherwise a message naming the setting, its value and the reason.
+    QString validate() const;
+};
+
+}  // namespace gs

@@ -1,0 +1,351 @@
+#include "pso/swarm.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace gs {
+
+Swarm::Swarm(Problem& problem, const PsoSettings& settings)
+    : m_problem(problem)
+    , m_settings(settings)
+    , m_rng(settings.seed)
+{
+    m_error = settings.validate();
+    m_dim = problem.dimension();
+    m_n = std::max(1, settings.particles);
+    m_lb = problem.lowerBounds();
+    m_ub = problem.upperBounds();
+    if (m_error.isEmpty() && (m_dim < 1 || m_lb.size() != m_dim || m_ub.size() != m_dim))
+        m_error = QStringLiteral("problem has %1 dimensions but %2 lower and %3 upper bounds")
+                      .arg(m_dim).arg(m_lb.size()).arg(m_ub.size());
+    for (int d = 0; m_error.isEmpty() && d < m_dim; ++d) {
+        if (!std::isfinite(m_lb[d]) || !std::isfinite(m_ub[d]) || m_lb[d] > m_ub[d])
+            m_error = QStringLiteral("bounds of dimension %1 are [%2, %3]: they must be finite with lower <= upper")
+                          .arg(d).arg(m_lb[d]).arg(m_ub[d]);
+    }
+    if (!m_error.isEmpty())
+        return;
+    m_range = m_ub - m_lb;
+    m_vmax = settings.vmaxFraction * m_range;
+    m_x.resize(m_dim, m_n);
+    m_v.resize(m_dim, m_n);
+    m_pbest.resize(m_dim, m_n);
+    m_fit.resize(m_n);
+    m_pbestFit.resize(m_n);
+    m_best.resize(m_dim);
+    m_nbest.assign(size_t(m_n), 0);
+
+    // Neighbourhoods as a flat index list (CSR): particle i's neighbours are m_nbIndex[offset[i], offset[i+1]).
+    m_nbOffset.push_back(0);
+    for (int i = 0; i < m_n; ++i) {
+        std::vector<int> nb;
+        switch (settings.topology) {
+        case Topology::Global:
+            break;  // handled without a list
+        case Topology::Ring: {
+            const int k = std::min(settings.ringNeighbours, m_n / 2);
+            for (int o = -k; o <= k; ++o)
+                nb.push_back(((i + o) % m_n + m_n) % m_n);
+            break;
+        }
+        case Topology::VonNeumann: {
+            // Particles on a torus of rows x cols (cols = ceil(sqrt(n))); the last row may be short, so
+            // each row and each column wraps at its own length.
+            const int cols = int(std::ceil(std::sqrt(double(m_n))));
+            const int rows = (m_n + cols - 1) / cols;
+            const int r = i / cols, c = i % cols;
+            const int rowLen = r == rows - 1 ? m_n - r * cols : cols;
+            const int colLen = c < m_n - (rows - 1) * cols ? rows : rows - 1;
+            nb = {i, ((r + colLen - 1) % colLen) * cols + c, ((r + 1) % colLen) * cols + c,
+                  r * cols + (c + rowLen - 1) % rowLen, r * cols + (c + 1) % rowLen};
+            break;
+        }
+        }
+        std::sort(nb.begin(), nb.end());
+        nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+        m_nbIndex.insert(m_nbIndex.end(), nb.begin(), nb.end());
+        m_nbOffset.push_back(int(m_nbIndex.size()));
+    }
+}
+
+std::vector<int> Swarm::neighbourhood(int i) const
+{
+    if (m_settings.topology == Topology::Global) {
+        std::vector<int> all(static_cast<size_t>(m_n));
+        std::iota(all.begin(), all.end(), 0);
+        return all;
+    }
+    return std::vector<int>(m_nbIndex.begin() + m_nbOffset[size_t(i)], m_nbIndex.begin() + m_nbOffset[size_t(i) + 1]);
+}
+
+void Swarm::initialize(const Eigen::VectorXd* warmStart)
+{
+    m_rng.seed(m_settings.seed);
+    int warm = 0;
+    if (warmStart && warmStart->size() == m_dim)
+        warm = std::clamp(int(std::lround(m_settings.warmFraction * m_n)), 1, m_n);
+    for (int i = 0; i < m_n; ++i) {
+        for (int d = 0; d < m_dim; ++d) {
+            double x;
+            if (i == 0 && warm > 0)
+                x = (*warmStart)[d];
+            else if (i < warm)
+                x = (*warmStart)[d] + (2.0 * uniform01() - 1.0) * m_settings.warmSpread * m_range[d];
+            else
+                x = m_lb[d] + uniform01() * m_range[d];
+            m_x(d, i) = std::clamp(x, m_lb[d], m_ub[d]);
+            m_v(d, i) = (2.0 * uniform01() - 1.0) * 0.5 * m_vmax[d];
+        }
+    }
+    m_problem.evaluate(m_x, m_fit);
+    m_evaluations = m_n;
+    m_iteration = 0;
+    m_pbest = m_x;
+    m_pbestFit = m_fit;
+    m_bestFit = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < m_n; ++i)
+        if (!(m_fit[i] >= m_bestFit)) {  // also takes the first particle when fitness is NaN
+            m_bestFit = m_fit[i];
+            m_bestIndex = i;
+        }
+    m_best = m_pbest.col(m_bestIndex);
+    m_improved = true;
+    m_stallRef = m_bestFit;
+    m_lastGain = 0;
+    m_restarts = 0;
+    m_archiveFit = std::numeric_limits<double>::infinity();
+    m_archive = m_best;
+    updateBests();
+}
+
+void Swarm::restart()
+{
+    // The best so far goes to the archive; the new swarm searches without being pulled back to it.
+    if (m_bestFit < m_archiveFit) {
+        m_archiveFit = m_bestFit;
+        m_archive = m_best;
+    }
+    for (int i = 0; i < m_n; ++i)
+        for (int d = 0; d < m_dim; ++d) {
+            m_x(d, i) = m_lb[d] + uniform01() * m_range[d];
+            m_v(d, i) = (2.0 * uniform01() - 1.0) * 0.5 * m_vmax[d];
+        }
+    m_problem.evaluate(m_x, m_fit);
+    m_evaluations += m_n;
+    m_pbest = m_x;
+    m_pbestFit = m_fit;
+    m_pbestFit.minCoeff(&m_bestIndex);
+    m_bestFit = m_pbestFit[m_bestIndex];
+    m_best = m_pbest.col(m_bestIndex);
+    m_improved = true;
+    m_stallRef = m_bestFit;
+    m_lastGain = m_iteration;
+    ++m_restarts;
+    updateBests();
+}
+
+void Swarm::recallArchive()
+{
+    if (m_archiveFit < m_bestFit) {
+        m_bestFit = m_archiveFit;
+        m_best = m_archive;
+        m_pbest.col(m_bestIndex) = m_archive;
+        m_pbestFit[m_bestIndex] = m_archiveFit;
+        updateBests();
+    }
+}
+
+void Swarm::updateBests()
+{
+    if (m_settings.topology == Topology::Global) {
+        std::fill(m_nbest.begin(), m_nbest.end(), m_bestIndex);
+        return;
+    }
+    for (int i = 0; i < m_n; ++i) {
+        int best = m_nbIndex[size_t(m_nbOffset[size_t(i)])];
+        for (int k = m_nbOffset[size_t(i)] + 1; k < m_nbOffset[size_t(i) + 1]; ++k) {
+            const int j = m_nbIndex[size_t(k)];
+            if (m_pbestFit[j] < m_pbestFit[best])
+                best = j;
+        }
+        m_nbest[size_t(i)] = best;
+    }
+}
+
+void Swarm::applyBounds(int d, int i)
+{
+    double& x = m_x(d, i);
+    if (x >= m_lb[d] && x <= m_ub[d])
+        return;
+    double& v = m_v(d, i);
+    switch (m_settings.bounds) {
+    case BoundHandling::Clamp:
+        x = std::clamp(x, m_lb[d], m_ub[d]);
+        v = 0.0;
+        break;
+    case BoundHandling::Reflect:
+        x = x < m_lb[d] ? 2.0 * m_lb[d] - x : 2.0 * m_ub[d] - x;
+        x = std::clamp(x, m_lb[d], m_ub[d]);  // a step longer than the range
+        v = -v;
+        break;
+    case BoundHandling::Reseed:
+        x = m_lb[d] + uniform01() * m_range[d];
+        v = 0.0;
+        break;
+    }
+}
+
+void Swarm::step()
+{
+    const PsoSettings& s = m_settings;
+    double w = s.w, scale = 1.0;
+    if (s.inertia == InertiaMode::Linear) {
+        const double t = s.maxIterations > 0 ? std::min(1.0, double(m_iteration) / s.maxIterations) : 1.0;
+        w = s.wStart - (s.wStart - s.wEnd) * t;
+    } else if (s.inertia == InertiaMode::Constriction) {
+        w = 1.0;
+        scale = s.chi;
+    }
+    const double c1 = s.effectiveC1(), c2 = s.effectiveC2();
+    for (int i = 0; i < m_n; ++i) {
+        const int nb = m_nbest[size_t(i)];
+        for (int d = 0; d < m_dim; ++d) {
+            const double x = m_x(d, i);
+            double v = scale * (w * m_v(d, i) + c1 * uniform01() * (m_pbest(d, i) - x)
+                                + c2 * uniform01() * (m_pbest(d, nb) - x));
+            v = std::clamp(v, -m_vmax[d], m_vmax[d]);
+            m_v(d, i) = v;
+            m_x(d, i) = x + v;
+            applyBounds(d, i);
+        }
+    }
+    m_problem.evaluate(m_x, m_fit);
+    m_evaluations += m_n;
+    ++m_iteration;
+    m_improved = false;
+    for (int i = 0; i < m_n; ++i) {
+        if (m_fit[i] < m_pbestFit[i]) {
+            m_pbestFit[i] = m_fit[i];
+            m_pbest.col(i) = m_x.col(i);
+            if (m_fit[i] < m_bestFit) {
+                m_bestFit = m_fit[i];
+                m_bestIndex = i;
+                m_improved = true;
+            }
+        }
+    }
+    if (m_improved)
+        m_best = m_pbest.col(m_bestIndex);
+    if (m_bestFit < m_stallRef * (1.0 - s.stallTolerance)) {
+        m_stallRef = m_bestFit;
+        m_lastGain = m_iteration;
+    }
+    updateBests();
+}
+
+void Swarm::offerBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness, long long evaluationsSpent)
+{
+    m_evaluations += evaluationsSpent;
+    if (!(fitness < m_bestFit))
+        return;
+    m_bestFit = fitness;
+    m_pbestFit[m_bestIndex] = fitness;
+    m_pbest.col(m_bestIndex) = x;
+    m_best = x;
+    m_improved = true;
+    if (m_bestFit < m_stallRef * (1.0 - m_settings.stallTolerance)) {
+        m_stallRef = m_bestFit;
+        m_lastGain = m_iteration;
+    }
+    updateBests();
+}
+
+SwarmSnapshot Swarm::snapshot() const
+{
+    return SwarmSnapshot{m_iteration, m_bestFit, m_x, m_best};
+}
+
+PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::VectorXd* warmStart)
+{
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    const auto elapsedMs = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+    PsoResult r;
+    if (!m_error.isEmpty()) {
+        r.reason = StopReason::InvalidInput;
+        r.message = m_error;
+        return r;
+    }
+    if (control.recordHistory)
+        r.history.reserve(size_t(m_settings.maxIterations) + 1);
+    initialize(warmStart);
+
+    double lastSnapshotMs = -1e300;
+    auto observe = [&](bool force) {
+        if (control.recordHistory)
+            r.history.push_back(m_bestFit);
+        if (control.onIteration)
+            control.onIteration(m_iteration, m_bestFit);
+        if (control.onSnapshot) {
+            const double now = elapsedMs();
+            if (force || now - lastSnapshotMs >= control.snapshotIntervalMs) {
+                lastSnapshotMs = now;
+                control.onSnapshot(snapshot());
+            }
+        }
+    };
+    auto satisfied = [&] {
+        bool ok = m_bestFit <= m_settings.targetFitness || (m_improved && m_problem.satisfied(m_best, m_bestFit));
+        if (hook && hook->afterIteration(*this))
+            ok = true;
+        return ok;
+    };
+
+    bool done = satisfied();
+    observe(true);
+    StopReason reason = StopReason::Converged;
+    while (!done) {
+        if (control.stop.stop_requested()) {
+            reason = StopReason::Cancelled;
+            break;
+        }
+        StopReason giveUp = StopReason::Converged;
+        if (m_iteration >= m_settings.maxIterations)
+            giveUp = StopReason::MaxIterations;
+        else if (m_settings.stallIterations > 0 && m_iteration - m_lastGain >= m_settings.stallIterations) {
+            if (m_restarts < m_settings.restarts) {
+                restart();
+                done = satisfied();
+                continue;
+            }
+            giveUp = StopReason::Stalled;
+        }
+        if (giveUp != StopReason::Converged)
+            recallArchive();
+        else if (m_settings.timeBudgetMs > 0.0 && elapsedMs() >= m_settings.timeBudgetMs)
+            giveUp = StopReason::TimeBudget;
+        if (giveUp != StopReason::Converged) {
+            reason = (hook && hook->beforeGivingUp(*this)) ? StopReason::Converged : giveUp;
+            break;
+        }
+        step();
+        done = satisfied();
+        observe(done);
+    }
+    recallArchive();
+    if (control.onSnapshot && !done)
+        control.onSnapshot(snapshot());
+    r.reason = reason;
+    r.best = m_best;
+    r.bestFitness = m_bestFit;
+    r.iterations = m_iteration;
+    r.restarts = m_restarts;
+    r.evaluations = m_evaluations;
+    r.timeMs = elapsedMs();
+    return r;
+}
+
+}  // namespace gs

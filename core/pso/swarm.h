@@ -1,0 +1,129 @@
+#pragma once
+// The inertia-weight particle swarm (eq. 9-10) over a batch Problem.
+//
+//   v <- w v + c1 r1 (pbest - x) + c2 r2 (nbest - x),   x <- x + v       (r1, r2 ~ U[0,1) per dimension)
+//
+// nbest is the best personal best in the particle's neighbourhood (global, ring or von Neumann).
+// Every buffer is allocated by the constructor; initialize(), step() and run() allocate nothing
+// (the optional history and snapshots allocate only when asked for).
+
+#include "pso/problem.h"
+#include "pso/psosettings.h"
+
+#include <Eigen/Core>
+#include <QString>
+
+#include <functional>
+#include <random>
+#include <stop_token>
+#include <vector>
+
+namespace gs {
+
+/// All particle positions at one iteration, for drawing the swarm. A value: safe to hand to another thread.
+struct SwarmSnapshot {
+    int iteration = 0;
+    double bestFitness = 0.0;
+    Eigen::MatrixXd positions;  ///< dimension x particles
+    Eigen::VectorXd best;       ///< dimension
+};
+
+/// Optional observation and control of a run. Unused parts cost nothing.
+struct PsoControl {
+    std::stop_token stop;  ///< request_stop() on the matching std::stop_source cancels the run
+    std::function<void(int iteration, double bestFitness)> onIteration;
+    std::function<void(const SwarmSnapshot&)> onSnapshot;  ///< throttled, plus the first and the last
+    double snapshotIntervalMs = 33.0;
+    bool recordHistory = false;  ///< fill PsoResult::history with the best fitness per iteration
+};
+
+struct PsoResult {
+    StopReason reason = StopReason::InvalidInput;
+    Eigen::VectorXd best;
+    double bestFitness = 0.0;
+    int iterations = 0;        ///< swarm updates after the initial evaluation
+    int restarts = 0;          ///< scatterings after stalls
+    long long evaluations = 0; ///< objective evaluations (one per particle per iteration, plus extras)
+    double timeMs = 0.0;
+    std::vector<double> history;  ///< best fitness after initialisation and after each iteration
+    QString message;              ///< why, when reason is InvalidInput
+};
+
+class Swarm;
+/// Lets a caller act between iterations (IK-PSO uses it for local refinement).
+class SwarmHook {
+public:
+    virtual ~SwarmHook() = default;
+    /// After initialisation and after each iteration; return true when the goal is met.
+    virtual bool afterIteration(Swarm&) { return false; }
+    /// Once, when the run is about to stop unsatisfied; return true when the goal is met after all.
+    virtual bool beforeGivingUp(Swarm&) { return false; }
+};
+
+class Swarm {
+public:
+    Swarm(Problem& problem, const PsoSettings& settings);
+
+    /// Non-empty when the settings or the problem's bounds are unusable (then run() returns InvalidInput).
+    const QString& error() const { return m_error; }
+    const PsoSettings& settings() const { return m_settings; }
+
+    /// Random positions and velocities from the seed; with `warmStart` (dimension values), part of the
+    /// swarm around it (its first particle exactly on it, clamped into the bounds).
+    void initialize(const Eigen::VectorXd* warmStart = nullptr);
+    /// Scatters every particle uniformly anew (continuing the random stream) with fresh personal bests, so the
+    /// new swarm is not pulled back into the old basin. The best so far is archived and recalled when the run
+    /// ends better than what the new swarm finds: nothing found is lost.
+    void restart();
+    /// One synchronous iteration: move every particle, evaluate, update the bests.
+    void step();
+    /// initialize() and step() until a stop condition holds.
+    PsoResult run(const PsoControl& control = {}, SwarmHook* hook = nullptr, const Eigen::VectorXd* warmStart = nullptr);
+
+    int iteration() const { return m_iteration; }
+    int restartsDone() const { return m_restarts; }
+    long long evaluations() const { return m_evaluations; }
+    double bestFitness() const { return m_bestFit; }
+    const Eigen::VectorXd& bestPosition() const { return m_best; }
+    bool bestImprovedLastStep() const { return m_improved; }
+    const Eigen::MatrixXd& positions() const { return m_x; }
+    const Eigen::MatrixXd& velocities() const { return m_v; }
+    SwarmSnapshot snapshot() const;
+
+    /// Particle indices in particle i's neighbourhood (itself included).
+    std::vector<int> neighbourhood(int i) const;
+
+    /// Offers a point found elsewhere (local search). If it beats the best, it becomes the personal best of
+    /// the best particle and the swarm's best. `evaluationsSpent` is added to the count.
+    void offerBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness, long long evaluationsSpent);
+
+private:
+    double uniform01() { return double(m_rng() >> 11) * 0x1.0p-53; }
+    void updateBests();
+    void applyBounds(int d, int i);
+    void recallArchive();
+
+    Problem& m_problem;
+    PsoSettings m_settings;
+    QString m_error;
+    int m_dim = 0;
+    int m_n = 0;
+    Eigen::VectorXd m_lb, m_ub, m_range, m_vmax;
+    Eigen::MatrixXd m_x, m_v, m_pbest;
+    Eigen::VectorXd m_fit, m_pbestFit, m_best;
+    std::vector<int> m_nbOffset, m_nbIndex, m_nbest;
+    std::mt19937_64 m_rng;
+    double m_bestFit = 0.0;
+    int m_bestIndex = 0;
+    int m_iteration = 0;
+    long long m_evaluations = 0;
+    bool m_improved = false;
+    // Stagnation bookkeeping.
+    double m_stallRef = 0.0;
+    int m_lastGain = 0;
+    int m_restarts = 0;
+    Eigen::VectorXd m_archive;
+    double m_archiveFit = 0.0;
+};
+
+}  // namespace gs
