@@ -1,4 +1,320 @@
+// The swarm on plain test functions: optimum reached within stated budgets and seeds, determinism,
+// neighbourhoods, bounds never violated, every stop condition.
+
+#include "pso/swarm.h"
+
 #include <QTest>
-class T : public QObject { Q_OBJECT };
-QTEST_GUILESS_MAIN(T)
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+using namespace gs;
+
+namespace {
+
+/// A test function in a box; every evaluated position is checked against the box.
+class TestFunction final : public Problem {
+public:
+    enum Kind { Sphere, Rosenbrock, Rastrigin, ShiftedSphere, Constant };
+    TestFunction(Kind k, int dim, double lo, double hi)
+        : m_kind(k), m_lb(Eigen::VectorXd::Constant(dim, lo)), m_ub(Eigen::VectorXd::Constant(dim, hi)) {}
+    int dimension() const override { return int(m_lb.size()); }
+    const Eigen::VectorXd& lowerBounds() const override { return m_lb; }
+    const Eigen::VectorXd& upperBounds() const override { return m_ub; }
+    void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) override
+    {
+        for (Eigen::Index i = 0; i < x.cols(); ++i) {
+            const auto c = x.col(i);
+            if ((c.array() < m_lb.array()).any() || (c.array() > m_ub.array()).any())
+                ++violations;
+            switch (m_kind) {
+            case Sphere: f[i] = c.squaredNorm(); break;
+            case ShiftedSphere: f[i] = (c.array() - 10.0).square().sum(); break;  // optimum outside the box
+            case Constant: f[i] = 1.0; break;
+            case Rosenbrock: {
+                double s = 0;
+                for (Eigen::Index d = 0; d + 1 < c.size(); ++d)
+                    s += 100.0 * std::pow(c[d + 1] - c[d] * c[d], 2) + std::pow(1.0 - c[d], 2);
+                f[i] = s;
+                break;
+            }
+            case Rastrigin:
+                f[i] = 10.0 * double(c.size()) + (c.array().square() - 10.0 * (2.0 * M_PI * c.array()).cos()).sum();
+                break;
+            }
+        }
+        evaluations += x.cols();
+    }
+    long long violations = 0;
+    long long evaluations = 0;
+
+private:
+    Kind m_kind;
+    Eigen::VectorXd m_lb, m_ub;
+};
+
+PsoSettings settings(int particles, int iterations, std::uint64_t seed)
+{
+    PsoSettings s;
+    s.particles = particles;
+    s.maxIterations = iterations;
+    s.seed = seed;
+    return s;
+}
+}  // namespace
+
+class TestPso : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void reachesOptimum_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::addColumn<int>("dim");
+        QTest::addColumn<double>("bound");
+        QTest::addColumn<int>("particles");
+        QTest::addColumn<int>("iterations");
+        QTest::addColumn<double>("target");
+        QTest::addColumn<int>("topology");
+        QTest::addColumn<int>("inertia");
+        // Budgets stated here: every seed 1..5 must reach the target fitness within them.
+        QTest::addRow("sphere 10-D") << int(TestFunction::Sphere) << 10 << 5.0 << 30 << 2000 << 1e-10 << int(Topology::Global) << int(InertiaMode::Constant);
+        QTest::addRow("sphere 10-D constriction") << int(TestFunction::Sphere) << 10 << 5.0 << 30 << 2000 << 1e-10 << int(Topology::Global) << int(InertiaMode::Constriction);
+        QTest::addRow("sphere 5-D linear 0.9-0.4") << int(TestFunction::Sphere) << 5 << 5.0 << 30 << 3000 << 1e-10 << int(Topology::Global) << int(InertiaMode::Linear);
+        QTest::addRow("sphere 10-D ring") << int(TestFunction::Sphere) << 10 << 5.0 << 30 << 3000 << 1e-10 << int(Topology::Ring) << int(InertiaMode::Constant);
+        QTest::addRow("sphere 10-D von Neumann") << int(TestFunction::Sphere) << 10 << 5.0 << 30 << 3000 << 1e-10 << int(Topology::VonNeumann) << int(InertiaMode::Constant);
+        QTest::addRow("rosenbrock 2-D") << int(TestFunction::Rosenbrock) << 2 << 2.048 << 30 << 5000 << 1e-8 << int(Topology::Global) << int(InertiaMode::Constant);
+        QTest::addRow("rosenbrock 4-D") << int(TestFunction::Rosenbrock) << 4 << 2.048 << 40 << 5000 << 1e-6 << int(Topology::Global) << int(InertiaMode::Constant);
+        QTest::addRow("rastrigin 2-D von Neumann") << int(TestFunction::Rastrigin) << 2 << 5.12 << 40 << 5000 << 1e-8 << int(Topology::VonNeumann) << int(InertiaMode::Constant);
+    }
+    void reachesOptimum()
+    {
+        QFETCH(int, kind);
+        QFETCH(int, dim);
+        QFETCH(double, bound);
+        QFETCH(int, particles);
+        QFETCH(int, iterations);
+        QFETCH(double, target);
+        QFETCH(int, topology);
+        QFETCH(int, inertia);
+        for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+            TestFunction f(TestFunction::Kind(kind), dim, -bound, bound);
+            PsoSettings s = settings(particles, iterations, seed);
+            s.targetFitness = target;
+            s.topology = Topology(topology);
+            s.inertia = InertiaMode(inertia);
+            Swarm swarm(f, s);
+            const PsoResult r = swarm.run();
+            if (r.reason != StopReason::Converged)
+                QFAIL(qPrintable(QStringLiteral("seed %1: %2 after %3 iterations, best %4")
+                                     .arg(seed).arg(nameOf(r.reason)).arg(r.iterations).arg(r.bestFitness)));
+            QVERIFY(r.bestFitness <= target);
+            QCOMPARE(r.evaluations, f.evaluations);
+        }
+    }
+
+    void deterministicWithSeed()
+    {
+        auto once = [](std::uint64_t seed, Topology t) {
+            TestFunction f(TestFunction::Rastrigin, 4, -5.12, 5.12);
+            PsoSettings s = settings(20, 200, seed);
+            s.topology = t;
+            Swarm swarm(f, s);
+            PsoControl c;
+            c.recordHistory = true;
+            return swarm.run(c);
+        };
+        for (Topology t : {Topology::Global, Topology::Ring, Topology::VonNeumann}) {
+            const PsoResult a = once(42, t), b = once(42, t), other = once(43, t);
+            QCOMPARE(a.best, b.best);  // bit-identical
+            QCOMPARE(a.history, b.history);
+            QCOMPARE(a.history.size(), size_t(201));
+            QVERIFY(a.best != other.best);
+        }
+    }
+
+    void neighbourhoods()
+    {
+        TestFunction f(TestFunction::Sphere, 2, -1, 1);
+        auto hood = [&](Topology t, int n, int i, int k = 1) {
+            PsoSettings s = settings(n, 1, 1);
+            s.topology = t;
+            s.ringNeighbours = k;
+            return Swarm(f, s).neighbourhood(i);
+        };
+        using V = std::vector<int>;
+        QCOMPARE(hood(Topology::Global, 5, 3), V({0, 1, 2, 3, 4}));
+        QCOMPARE(hood(Topology::Ring, 10, 0), V({0, 1, 9}));
+        QCOMPARE(hood(Topology::Ring, 10, 5, 2), V({3, 4, 5, 6, 7}));
+        QCOMPARE(hood(Topology::Ring, 4, 0, 5), V({0, 1, 2, 3}));  // k larger than the swarm: everyone
+        // 3 x 3 torus.
+        QCOMPARE(hood(Topology::VonNeumann, 9, 4), V({1, 3, 4, 5, 7}));
+        QCOMPARE(hood(Topology::VonNeumann, 9, 0), V({0, 1, 2, 3, 6}));
+        // 10 particles: rows of 4, 4, 2; each row and column wraps at its own length.
+        QCOMPARE(hood(Topology::VonNeumann, 10, 9), V({1, 5, 8, 9}));
+        QCOMPARE(hood(Topology::VonNeumann, 10, 3), V({0, 2, 3, 7}));
+    }
+
+    void topologySlowsTheSpreadOfInformation()
+    {
+        // Same seed, same sphere: the ring's smaller neighbourhoods converge later than the global best.
+        auto iterationsTo = [](Topology t) {
+            TestFunction f(TestFunction::Sphere, 10, -5, 5);
+            PsoSettings s = settings(30, 5000, 3);
+            s.targetFitness = 1e-10;
+            s.topology = t;
+            return Swarm(f, s).run().iterations;
+        };
+        QVERIFY2(iterationsTo(Topology::Global) < iterationsTo(Topology::Ring),
+                 qPrintable(QStringLiteral("global %1, ring %2").arg(iterationsTo(Topology::Global)).arg(iterationsTo(Topology::Ring))));
+    }
+
+    void boundsNeverViolated_data()
+    {
+        QTest::addColumn<int>("handling");
+        QTest::addColumn<double>("reach");  // how close to the wall nearest the optimum the best must get
+        QTest::addRow("clamp") << int(BoundHandling::Clamp) << 1.999;
+        QTest::addRow("reflect") << int(BoundHandling::Reflect) << 1.9;
+        // Re-seeding throws a particle that hits the wall back into the box: it explores, it never sits on a wall.
+        QTest::addRow("reseed") << int(BoundHandling::Reseed) << 1.0;
+    }
+    void boundsNeverViolated()
+    {
+        QFETCH(int, handling);
+        QFETCH(double, reach);
+        for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+            // The optimum at (10, 10, 10) lies outside [-1, 2]^3: the swarm keeps pushing against the walls.
+            TestFunction f(TestFunction::ShiftedSphere, 3, -1.0, 2.0);
+            PsoSettings s = settings(16, 100, seed);
+            s.bounds = BoundHandling(handling);
+            s.vmaxFraction = 2.0;  // steps longer than the box
+            Swarm swarm(f, s);
+            long long snapshotViolations = 0;
+            PsoControl c;
+            c.snapshotIntervalMs = 0.0;
+            c.onSnapshot = [&](const SwarmSnapshot& snap) {
+                snapshotViolations += ((snap.positions.array() < -1.0) || (snap.positions.array() > 2.0)).count();
+            };
+            const PsoResult r = swarm.run(c);
+            QCOMPARE(f.violations, 0LL);
+            QCOMPARE(snapshotViolations, 0LL);
+            QCOMPARE(r.iterations, 100);
+            QVERIFY((r.best.array() > reach).all());  // it went toward the corner nearest the optimum
+        }
+    }
+
+    void stopsOnEveryCondition()
+    {
+        {  // max iterations
+            TestFunction f(TestFunction::Rastrigin, 3, -5, 5);
+            const PsoResult r = Swarm(f, settings(10, 17, 1)).run();
+            QCOMPARE(r.reason, StopReason::MaxIterations);
+            QCOMPARE(r.iterations, 17);
+            QCOMPARE(r.evaluations, 10LL * 18);
+        }
+        {  // stagnation: a flat function never gains
+            TestFunction f(TestFunction::Constant, 3, -5, 5);
+            PsoSettings s = settings(10, 5000, 1);
+            s.stallIterations = 25;
+            const PsoResult r = Swarm(f, s).run();
+            QCOMPARE(r.reason, StopReason::Stalled);
+            QCOMPARE(r.iterations, 25);
+        }
+        {  // restarts after a stall, then stalled for good
+            TestFunction f(TestFunction::Constant, 3, -5, 5);
+            PsoSettings s = settings(10, 5000, 1);
+            s.stallIterations = 25;
+            s.restarts = 2;
+            const PsoResult r = Swarm(f, s).run();
+            QCOMPARE(r.reason, StopReason::Stalled);
+            QCOMPARE(r.restarts, 2);
+            QCOMPARE(r.iterations, 75);
+        }
+        {  // time budget
+            TestFunction f(TestFunction::Rastrigin, 8, -5, 5);
+            PsoSettings s = settings(50, 100000000, 1);
+            s.timeBudgetMs = 60;
+            const PsoResult r = Swarm(f, s).run();
+            QCOMPARE(r.reason, StopReason::TimeBudget);
+            QVERIFY2(r.timeMs >= 60 && r.timeMs < 2000, qPrintable(QString::number(r.timeMs)));
+        }
+        {  // fitness satisfied
+            TestFunction f(TestFunction::Sphere, 2, -5, 5);
+            PsoSettings s = settings(10, 5000, 1);
+            s.targetFitness = 1e-4;
+            const PsoResult r = Swarm(f, s).run();
+            QCOMPARE(r.reason, StopReason::Converged);
+            QVERIFY(r.bestFitness <= 1e-4);
+            QVERIFY(r.iterations < 5000);
+        }
+    }
+
+    void cancelledFromAnotherThread()
+    {
+        TestFunction f(TestFunction::Rastrigin, 8, -5, 5);
+        PsoSettings s = settings(50, 100000000, 1);
+        Swarm swarm(f, s);
+        std::stop_source source;
+        PsoControl c;
+        c.stop = source.get_token();
+        std::atomic<int> seen{0};
+        c.onIteration = [&](int it, double) { seen = it; };
+        std::thread canceller([&] {
+            while (seen.load() < 20)
+                std::this_thread::yield();
+            source.request_stop();
+        });
+        const PsoResult r = swarm.run(c);
+        canceller.join();
+        QCOMPARE(r.reason, StopReason::Cancelled);
+        QVERIFY(r.iterations >= 20);
+        QVERIFY(r.iterations < 100000000);
+        QCOMPARE(r.best.size(), 8);  // the best so far is still returned
+    }
+
+    void warmStartSeedsTheSwarmAroundThePose()
+    {
+        TestFunction f(TestFunction::Sphere, 3, -5, 5);
+        PsoSettings s = settings(20, 0, 1);
+        s.warmFraction = 0.5;
+        s.warmSpread = 0.01;  // +-0.1 around the pose in a range of 10
+        Swarm swarm(f, s);
+        const Eigen::VectorXd pose = Eigen::Vector3d(1.0, -2.0, 3.0);
+        swarm.initialize(&pose);
+        QCOMPARE(Eigen::VectorXd(swarm.positions().col(0)), pose);
+        for (int i = 1; i < 10; ++i)
+            QVERIFY((swarm.positions().col(i) - pose).cwiseAbs().maxCoeff() <= 0.1 + 1e-12);
+        int far = 0;
+        for (int i = 10; i < 20; ++i)
+            far += (swarm.positions().col(i) - pose).cwiseAbs().maxCoeff() > 0.1;
+        QVERIFY(far >= 8);
+    }
+
+    void invalidSettingsAreReported()
+    {
+        TestFunction f(TestFunction::Sphere, 2, -1, 1);
+        PsoSettings s = settings(10, 10, 1);
+        s.c1 = -1;
+        const PsoResult r = Swarm(f, s).run();
+        QCOMPARE(r.reason, StopReason::InvalidInput);
+        QVERIFY2(r.message.contains(QLatin1String("c1")) && r.message.contains(QLatin1String("-1")), qPrintable(r.message));
+
+        TestFunction inverted(TestFunction::Sphere, 2, 1, -1);
+        const PsoResult r2 = Swarm(inverted, settings(10, 10, 1)).run();
+        QCOMPARE(r2.reason, StopReason::InvalidInput);
+        QVERIFY2(r2.message.contains(QLatin1String("bounds")), qPrintable(r2.message));
+    }
+
+    void namesRoundTrip()
+    {
+        for (StopReason r : {StopReason::Converged, StopReason::MaxIterations, StopReason::Stalled, StopReason::TimeBudget,
+                             StopReason::Cancelled, StopReason::InvalidInput})
+            QCOMPARE(stopReasonFromString(nameOf(r)), std::optional<StopReason>(r));
+        QCOMPARE(nameOf(StopReason::MaxIterations), QStringLiteral("max_iterations"));
+        QCOMPARE(topologyFromString(QStringLiteral("vonneumann")), std::optional<Topology>(Topology::VonNeumann));
+        QVERIFY(!topologyFromString(QStringLiteral("star")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestPso)
 #include "tst_pso.moc"

@@ -1,4 +1,179 @@
+// Robot files: the documented forms parse, real files round-trip, every bad value is rejected with the file,
+// the JSON path, the value and the reason.
+
+#include "io/robotfile.h"
+#include "kinematics/chainmodel.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QTemporaryDir>
 #include <QTest>
-class T : public QObject { Q_OBJECT };
-QTEST_GUILESS_MAIN(T)
+
+#include <numbers>
+
+using namespace gs;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+const QString kArm = QStringLiteral(GAITSWARM_TEST_DATA "/arm.json");
+
+QByteArray armWith(const QString& from, const QString& to)
+{
+    QFile f(kArm);
+    if (!f.open(QIODevice::ReadOnly))
+        qFatal("cannot read %s", qPrintable(kArm));
+    QByteArray text = f.readAll();
+    if (!text.contains(from.toUtf8()))
+        qFatal("test data has no %s", qPrintable(from));
+    return text.replace(from.toUtf8(), to.toUtf8());
+}
+}  // namespace
+
+class TestRobotFile : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void readsTheDocumentedChain()
+    {
+        const RobotLoad l = loadRobotFile(kArm);
+        QVERIFY2(l.robot, qPrintable(l.error));
+        QCOMPARE(l.robot->name, QStringLiteral("arm"));
+        QCOMPARE(l.robot->type, RobotType::Chain);
+        const auto& links = l.robot->chain.links;
+        QCOMPARE(links.size(), size_t(2));
+        QCOMPARE(links[1].joint.name, QStringLiteral("elbow"));
+        QCOMPARE(links[1].joint.minRad, -150 * kDeg);
+        QCOMPARE(links[0].comOffset, 0.15);  // documented default: mid-link
+        const auto model = makeModel(*l.robot);
+        const auto pose = model->pose(Eigen::Vector2d(0, 90 * kDeg));
+        QVERIFY((pose.point(*model, QStringLiteral("tip")) - Eigen::Vector2d(0.3, 0.2)).norm() < 1e-15);
+    }
+
+    void defaultRobotIsCompiledIn()
+    {
+        const RobotLoad l = loadRobotFile(QString::fromLatin1(kDefaultRobotResource));
+        QVERIFY2(l.robot, qPrintable(l.error));
+        QCOMPARE(l.robot->type, RobotType::Biped);
+        QCOMPARE(l.robot->calibration.size(), size_t(6));
+        const auto model = makeModel(*l.robot);
+        QCOMPARE(model->dof(), 6);
+        QCOMPARE(model->joints()[1].name, QStringLiteral("left_knee"));
+        QVERIFY(model->totalMass() > 0.5 && model->totalMass() < 1.5);
+    }
+
+    void roundTripsRealFiles()
+    {
+        QTemporaryDir dir;
+        for (const QString& source : {kArm, QString::fromLatin1(kDefaultRobotResource)}) {
+            const RobotDescription original = *loadRobotFile(source).robot;
+            const QString path = dir.filePath(QStringLiteral("robot.json"));
+            QCOMPARE(saveRobotFile(original, path), QString());
+            const RobotLoad back = loadRobotFile(path);
+            QVERIFY2(back.robot, qPrintable(back.error));
+            QCOMPARE(robotToJson(*back.robot), robotToJson(original));
+            // Same kinematics, to the last bit of what degrees can carry.
+            const auto a = makeModel(original), b = makeModel(*back.robot);
+            QVERIFY((a->lowerLimits() - b->lowerLimits()).cwiseAbs().maxCoeff() < 1e-15);
+            const Eigen::VectorXd q = Eigen::VectorXd::Constant(a->dof(), 0.1);
+            QCOMPARE(a->pose(q).com(), b->pose(q).com());
+        }
+    }
+
+    void failedWriteLeavesNothingBehind()
+    {
+        QTemporaryDir dir;
+        const RobotDescription robot = *loadRobotFile(kArm).robot;
+        const QString missingDir = dir.filePath(QStringLiteral("no/such/dir/robot.json"));
+        const QString error = saveRobotFile(robot, missingDir);
+        QVERIFY2(error.startsWith(missingDir + QStringLiteral(": cannot write")), qPrintable(error));
+        QVERIFY(!QFile::exists(missingDir));
+        // A good write leaves exactly the file: no temporary beside it.
+        QCOMPARE(saveRobotFile(robot, dir.filePath(QStringLiteral("a.json"))), QString());
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("a.json")});
+    }
+
+    void rejectsBadInput_data()
+    {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("expected");  // the path, value and reason, as the message shows them
+        auto row = [](const char* name, const QByteArray& json, const char* expected) {
+            QTest::addRow("%s", name) << json << QString::fromUtf8(expected);
+        };
+        const QString len = QStringLiteral("\"length\":0.3,");
+        row("missing length", armWith(len, QString()), "links[0].length = (missing): required field is missing");
+        row("length not a number", armWith(len, QStringLiteral("\"length\":\"long\",")), "links[0].length = \"long\": must be a number");
+        row("length infinite", armWith(len, QStringLiteral("\"length\":1e999,")), "line 1, column 106: invalid JSON: illegal number");
+        row("length zero", armWith(len, QStringLiteral("\"length\":0,")), "links[0].length = 0: must be > 0");
+        row("length negative", armWith(len, QStringLiteral("\"length\":-0.3,")), "links[0].length = -0.3: must be > 0");
+        row("negative mass", armWith(QStringLiteral("\"mass\":0.1,\"joint\":{\"name\":\"elbow\""), QStringLiteral("\"mass\":-1,\"joint\":{\"name\":\"elbow\"")),
+            "links[1].mass = -1: must be >= 0");
+        row("min above max", armWith(QStringLiteral("\"min_deg\":-150"), QStringLiteral("\"min_deg\":170")),
+            "links[1].joint.min_deg = 170: must be <= max_deg (150)");
+        row("null limit", armWith(QStringLiteral("\"max_deg\":150"), QStringLiteral("\"max_deg\":null")),
+            "links[1].joint.max_deg = null: must be a number");
+        row("unknown type", armWith(QStringLiteral("\"type\":\"chain\""), QStringLiteral("\"type\":\"hexapod\"")),
+            "type = \"hexapod\": unknown robot type");
+        row("unknown version", armWith(QStringLiteral("\"version\":1"), QStringLiteral("\"version\":2")),
+            "version = 2: unsupported version");
+        row("wrong format", armWith(QStringLiteral("gaitswarm-robot"), QStringLiteral("urdf")), "format = \"urdf\"");
+        row("unknown field", armWith(QStringLiteral("\"mass\":0.1,\"joint\":{\"name\":\"shoulder\""), QStringLiteral("\"mas\":0.1,\"joint\":{\"name\":\"shoulder\"")),
+            "links[0].mas = 0.1: unknown field");
+        row("duplicate joint", armWith(QStringLiteral("\"elbow\""), QStringLiteral("\"shoulder\"")),
+            "links[1].joint.name = \"shoulder\": joint names must be unique");
+        row("no links", QByteArray(R"({"format":"gaitswarm-robot","version":1,"name":"arm","type":"chain","links":[]})"),
+            "links = [array of 0]: a chain needs at least one link");
+        row("NaN as text", armWith(len, QStringLiteral("\"length\":\"NaN\",")), "links[0].length = \"NaN\": must be a number");
+        row("base not a pair", armWith(QStringLiteral("\"base\":[0,0]"), QStringLiteral("\"base\":[0]")), "base = [array of 1]: must be [x, y]");
+        row("syntax error", armWith(QStringLiteral("\"name\":\"arm\","), QStringLiteral("\"name\":\"arm\",,")), "line 1, column");
+        row("not an object", QByteArray("[1, 2]"), "must be a JSON object");
+        row("empty file", QByteArray(""), "invalid JSON");
+    }
+    void rejectsBadInput()
+    {
+        QFETCH(QByteArray, json);
+        QFETCH(QString, expected);
+        const RobotLoad l = parseRobot(json, QStringLiteral("bad-robot.json"));
+        QVERIFY(!l.robot);
+        QVERIFY2(l.error.startsWith(QLatin1String("bad-robot.json: ")), qPrintable(l.error));
+        QVERIFY2(l.error.contains(expected), qPrintable(l.error));
+    }
+
+    void rejectsBadBipedAndCalibration_data()
+    {
+        QTest::addColumn<QString>("from");
+        QTest::addColumn<QString>("to");
+        QTest::addColumn<QString>("expected");
+        QTest::addRow("knee limits inverted") << "\"knee\":  { \"min_deg\": -130, \"max_deg\": 0 }" << "\"knee\":  { \"min_deg\": 10, \"max_deg\": 0 }"
+                                              << "joints.knee.min_deg = 10: must be <= max_deg (0)";
+        QTest::addRow("no ankle height") << "\"ankle_height\": 0.033," << "" << "foot.ankle_height = (missing)";
+        QTest::addRow("calibrated unknown joint") << "\"joint\": \"left_hip\"" << "\"joint\": \"left_elbow\""
+                                                  << "calibration[0].joint = \"left_elbow\": no joint of that name";
+        QTest::addRow("direction 2") << "\"servo_id\": 1, \"offset_deg\": 0, \"direction\": 1" << "\"servo_id\": 1, \"offset_deg\": 0, \"direction\": 2"
+                                     << "calibration[0].direction = 2: must be 1 or -1";
+        QTest::addRow("fractional servo id") << "\"servo_id\": 2," << "\"servo_id\": 2.5," << "calibration[1].servo_id = 2.5: must be an integer";
+    }
+    void rejectsBadBipedAndCalibration()
+    {
+        QFETCH(QString, from);
+        QFETCH(QString, to);
+        QFETCH(QString, expected);
+        QFile f(QString::fromLatin1(kDefaultRobotResource));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray text = f.readAll();
+        QVERIFY2(text.contains(from.toUtf8()), qPrintable(from));
+        text.replace(from.toUtf8(), to.toUtf8());
+        const RobotLoad l = parseRobot(text, QStringLiteral("biped.json"));
+        QVERIFY(!l.robot);
+        QVERIFY2(l.error.contains(expected), qPrintable(l.error));
+    }
+
+    void missingFileIsNamed()
+    {
+        const RobotLoad l = loadRobotFile(QStringLiteral("/no/such/robot.json"));
+        QVERIFY(!l.robot);
+        QVERIFY2(l.error.startsWith(QLatin1String("/no/such/robot.json: cannot read")), qPrintable(l.error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestRobotFile)
 #include "tst_robotfile.moc"

@@ -61,7 +61,11 @@ Eigen::Vector2d parsePoint(const QString& option, const QString& text)
     const QStringList parts = text.split(u',');
     if (parts.size() != 2)
         throw BadInput{QStringLiteral("--%1 %2: expected X,Y in metres (for example 0.05,0.02)").arg(option, text)};
-    return {parseNumber(option, parts[0]), parseNumber(option, parts[1])};
+    bool okX = false, okY = false;
+    const Eigen::Vector2d v(parts[0].trimmed().toDouble(&okX), parts[1].trimmed().toDouble(&okY));
+    if (!okX || !okY || !v.allFinite())
+        throw BadInput{QStringLiteral("--%1 %2: not a finite number pair X,Y (metres)").arg(option, text)};
+    return v;
 }
 
 RobotDescription robotFrom(const QCommandLineParser& p)

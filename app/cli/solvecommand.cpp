@@ -101,7 +101,7 @@ int runSolve(const QStringList& arguments)
                                      {QStringLiteral("achieved"), toJson(r.achieved[k])},
                                      {QStringLiteral("residual_m"), (r.achieved[k] - goal.points[k].target).norm()}});
         const QJsonObject o{
-            {QStringLiteral("status"), toString(r.status)},
+            {QStringLiteral("status"), nameOf(r.status)},
             {QStringLiteral("robot"), robot.name},
             {QStringLiteral("point_name"), first.point},
             {QStringLiteral("point"), toJson(r.achieved.front())},
@@ -122,7 +122,7 @@ int runSolve(const QStringList& arguments)
         };
         out() << QJsonDocument(o).toJson(QJsonDocument::Compact) << '\n';
     } else {
-        out() << "status      " << toString(r.status) << '\n';
+        out() << "status      " << nameOf(r.status) << '\n';
         out() << "robot       " << robot.name
               << (robot.type == RobotType::Biped ? QStringLiteral(" (stance %1)").arg(sideName(stance)) : QString()) << '\n';
         for (size_t k = 0; k < goal.points.size(); ++k)
@@ -191,7 +191,7 @@ int runDemo(const QStringList& arguments)
             angles += QStringLiteral(" %1").arg(formatDeg(r.angles[i], 1), 6);
         out() << QStringLiteral("%1 %2 %3 %4 %5 %6\n").arg(f, 5)
                      .arg(QStringLiteral("%1,%2").arg(target.x(), 0, 'f', 4).arg(target.y(), 0, 'f', 4), 18)
-                     .arg(r.residual, 13, 'g', 3).arg(toString(r.status), 15).arg(r.evaluations, 6).arg(angles);
+                     .arg(r.residual, 13, 'g', 3).arg(nameOf(r.status), 15).arg(r.evaluations, 6).arg(angles);
     }
     out().flush();
     return all ? ExitConverged : ExitNotConverged;

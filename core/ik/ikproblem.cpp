@@ -37,6 +37,8 @@ QString IkProblem::setGoal(const IkGoal& goal)
                 .arg(p.point).arg(p.target.x()).arg(p.target.y());
         if (!std::isfinite(p.weight) || p.weight <= 0.0)
             return QStringLiteral("weight of point \"%1\" is %2: it must be > 0").arg(p.point).arg(p.weight);
+        if (row == m_model->comIndex() && !(m_model->totalMass() > 0.0))
+            return QStringLiteral("a centre-of-mass target needs a robot with mass (this one has none)");
         m_pointRows.push_back(row);
         m_weightSum += p.weight;
     }
@@ -102,6 +104,20 @@ void IkProblem::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions, Eig
     if (m_goal.referenceWeight > 0.0)
         f += m_goal.referenceWeight
              * (positions.colwise() - m_goal.reference).colwise().squaredNorm().array();
+}
+
+double IkProblem::targetCost(const Eigen::Ref<const Eigen::VectorXd>& x)
+{
+    evaluateModel(x);
+    const BatchWorkspace& ws = *m_last;
+    double cost = 0.0;
+    for (size_t i = 0; i < m_pointRows.size(); ++i)
+        cost += m_goal.points[i].weight * (Eigen::Vector2d(ws.px(m_pointRows[i], 0), ws.py(m_pointRows[i], 0))
+                                           - m_goal.points[i].target).squaredNorm();
+    for (size_t i = 0; i < m_angleRows.size(); ++i)
+        cost += m_goal.angles[i].weight
+                * std::pow(wrapAngle(ws.angles(m_angleRows[i], 0) - m_goal.angles[i].targetRad), 2);
+    return cost;
 }
 
 double IkProblem::fitnessOf(const Eigen::Ref<const Eigen::VectorXd>& x)

@@ -31,6 +31,8 @@ public:
     /// The weighted residual vector r(q) of the targets (not the reference pull): fitness = |r|^2 + pull.
     /// For column `col` of the last evaluateModel().
     void residualsOf(int col, Eigen::Ref<Eigen::VectorXd> r) const;
+    /// The targets' part of the fitness of one pose (no reference pull): sum of weighted squared errors.
+    double targetCost(const Eigen::Ref<const Eigen::VectorXd>& x);
     /// The full fitness (targets and reference pull) of one pose.
     double fitnessOf(const Eigen::Ref<const Eigen::VectorXd>& x);
     /// Evaluates `positions` and leaves the model values in the matching workspace (no fitness).

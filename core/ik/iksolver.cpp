@@ -39,8 +39,9 @@ public:
             return false;
         if (m_lastIteration >= 0 && swarm.iteration() - m_lastIteration < m_s.m_settings.refineEvery)
             return false;
+        // Judged on the targets alone: a reference pull must not keep a nearly exact pose from refinement.
         const double threshold = m_s.m_settings.refineBelow * m_s.m_settings.refineBelow * m_s.m_problem.weightSum();
-        if (swarm.bestFitness() > threshold)
+        if (m_s.m_problem.targetCost(swarm.bestPosition()) > threshold)
             return false;
         return refineBest(swarm);
     }

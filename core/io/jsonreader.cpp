@@ -2,6 +2,7 @@
 
 #include <QJsonDocument>
 #include <QJsonParseError>
+#include <QLocale>
 
 #include <cmath>
 
@@ -32,7 +33,7 @@ QString JsonReader::describe(const QJsonValue& v)
     case QJsonValue::Undefined: return QStringLiteral("(missing)");
     case QJsonValue::Null: return QStringLiteral("null");
     case QJsonValue::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
-    case QJsonValue::Double: return QString::number(v.toDouble(), 'g', 17);
+    case QJsonValue::Double: return QString::number(v.toDouble(), 'g', QLocale::FloatingPointShortest);
     case QJsonValue::String: return u'"' + v.toString() + u'"';
     case QJsonValue::Array: return QStringLiteral("[array of %1]").arg(v.toArray().size());
     case QJsonValue::Object: return QStringLiteral("{object}");
@@ -136,7 +137,7 @@ int JsonReader::integer(const QJsonObject& o, const char* key, const QString& pa
     if (!ok())
         return 0;
     if (d != std::floor(d) || std::abs(d) > 1e9) {
-        fail(join(path, QString::fromLatin1(key)), QString::number(d, 'g', 17), QStringLiteral("must be an integer"));
+        fail(join(path, QString::fromLatin1(key)), QString::number(d, 'g', QLocale::FloatingPointShortest), QStringLiteral("must be an integer"));
         return 0;
     }
     return int(d);
@@ -145,21 +146,21 @@ int JsonReader::integer(const QJsonObject& o, const char* key, const QString& pa
 double JsonReader::positive(double v, const QString& path)
 {
     if (ok() && !(v > 0.0))
-        fail(path, QString::number(v, 'g', 17), QStringLiteral("must be > 0"));
+        fail(path, QString::number(v, 'g', QLocale::FloatingPointShortest), QStringLiteral("must be > 0"));
     return v;
 }
 
 double JsonReader::nonNegative(double v, const QString& path)
 {
     if (ok() && !(v >= 0.0))
-        fail(path, QString::number(v, 'g', 17), QStringLiteral("must be >= 0"));
+        fail(path, QString::number(v, 'g', QLocale::FloatingPointShortest), QStringLiteral("must be >= 0"));
     return v;
 }
 
 double JsonReader::inRange(double v, double lo, double hi, const QString& path, const QString& unit)
 {
     if (ok() && !(v >= lo && v <= hi))
-        fail(path, QString::number(v, 'g', 17), QStringLiteral("must lie in [%1, %2] %3").arg(lo).arg(hi).arg(unit));
+        fail(path, QString::number(v, 'g', QLocale::FloatingPointShortest), QStringLiteral("must lie in [%1, %2] %3").arg(lo).arg(hi).arg(unit));
     return v;
 }
 

@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QLocale>
 #include <QSaveFile>
 
 #include <cmath>
@@ -18,7 +19,10 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 JointSpec readJoint(JsonReader& r, const QJsonObject& o, const QString& path, const QString& defaultName)
 {
-    r.onlyKeys(o, path, {"name", "min_deg", "max_deg"});
+    if (defaultName.isEmpty())
+        r.onlyKeys(o, path, {"name", "min_deg", "max_deg"});
+    else
+        r.onlyKeys(o, path, {"min_deg", "max_deg"});  // the name is given by the place (biped, calibration)
     JointSpec j;
     j.name = defaultName.isEmpty() ? r.string(o, "name", path) : defaultName;
     if (r.ok() && j.name.trimmed().isEmpty())
@@ -26,7 +30,7 @@ JointSpec readJoint(JsonReader& r, const QJsonObject& o, const QString& path, co
     const double lo = r.inRange(r.number(o, "min_deg", path), -360.0, 360.0, JsonReader::join(path, QStringLiteral("min_deg")), QStringLiteral("degrees"));
     const double hi = r.inRange(r.number(o, "max_deg", path), -360.0, 360.0, JsonReader::join(path, QStringLiteral("max_deg")), QStringLiteral("degrees"));
     if (r.ok() && lo > hi)
-        r.fail(JsonReader::join(path, QStringLiteral("min_deg")), QString::number(lo, 'g', 17),
+        r.fail(JsonReader::join(path, QStringLiteral("min_deg")), QString::number(lo, 'g', QLocale::FloatingPointShortest),
                QStringLiteral("must be <= max_deg (%1)").arg(hi));
     j.minRad = lo * kDeg;
     j.maxRad = hi * kDeg;
@@ -73,9 +77,14 @@ std::vector<PointMass> readPointMasses(JsonReader& r, const QJsonObject& root, c
         PointMass pm;
         pm.name = r.string(o, "name", path);
         pm.at = r.string(o, "at", path);
-        if (r.ok() && (!points.contains(pm.at) || pm.at == QLatin1String("com")))
+        // A mass sits on a body point: not the COM, and not a role name (stance_/swing_) that changes legs.
+        QStringList allowed;
+        for (const QString& p : points)
+            if (p != QLatin1String("com") && !p.startsWith(QLatin1String("stance_")) && !p.startsWith(QLatin1String("swing_")))
+                allowed << p;
+        if (r.ok() && !allowed.contains(pm.at))
             r.fail(JsonReader::join(path, QStringLiteral("at")), o.value(QLatin1String("at")),
-                   QStringLiteral("unknown point (expected one of: %1)").arg(points.mid(0, points.size() - 1).join(QStringLiteral(", "))));
+                   QStringLiteral("unknown point (expected one of: %1)").arg(allowed.join(QStringLiteral(", "))));
         pm.mass = r.nonNegative(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
         out.push_back(pm);
     }

@@ -1,6 +1,7 @@
 #include "kinematics/bipedmodel.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace gs {
 
@@ -43,7 +44,10 @@ BipedModel::BipedModel(BipedDescription description, Side stance, Eigen::Vector2
 
     m_totalMass = m_desc.torso.mass + 2.0 * (m_desc.thigh.mass + m_desc.shank.mass + m_desc.foot.mass);
     for (const PointMass& pm : m_desc.pointMasses) {
-        m_extraMasses.emplace_back(pointIndex(pm.at), pm.mass);
+        const int row = pointIndex(pm.at);
+        if (row < 0 || row == comIndex())  // the file reader rejects these with a message; code must not pass them
+            throw std::invalid_argument("point mass at an unknown point: " + pm.at.toStdString());
+        m_extraMasses.emplace_back(row, pm.mass);
         m_totalMass += pm.mass;
     }
 }

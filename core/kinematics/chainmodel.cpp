@@ -1,5 +1,7 @@
 #include "kinematics/chainmodel.h"
 
+#include <stdexcept>
+
 namespace gs {
 
 ChainModel::ChainModel(ChainDescription description)
@@ -14,7 +16,10 @@ ChainModel::ChainModel(ChainDescription description)
     }
     m_pointNames << QStringLiteral("tip") << QStringLiteral("com");
     for (const PointMass& pm : m_desc.pointMasses) {
-        m_extraMasses.emplace_back(pointIndex(pm.at), pm.mass);
+        const int row = pointIndex(pm.at);
+        if (row < 0 || row == comIndex())  // the file reader rejects these with a message; code must not pass them
+            throw std::invalid_argument("point mass at an unknown point: " + pm.at.toStdString());
+        m_extraMasses.emplace_back(row, pm.mass);
         m_totalMass += pm.mass;
     }
 }

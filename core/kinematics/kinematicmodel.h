@@ -38,7 +38,8 @@ public:
     int pointIndex(const QString& name) const { return int(m_pointNames.indexOf(name)); }
     int comIndex() const { return int(m_pointNames.size()) - 1; }
 
-    /// Named absolute link angles (radians from +x), in evaluate()'s row order.
+    /// Named angles (radians; each model documents its reference: a chain's "<joint>_abs" from +x, the
+    /// biped's torso pitch from vertical and sole angles from horizontal), in evaluate()'s row order.
     const QStringList& angleNames() const { return m_angleNames; }
     int angleIndex(const QString& name) const { return int(m_angleNames.indexOf(name)); }
 

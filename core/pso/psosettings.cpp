@@ -36,10 +36,10 @@ const std::pair<StopReason, const char*> kStop[] = {
 constexpr double kDefaultC = 1.49618;
 }  // namespace
 
-QString toString(InertiaMode m) { return name(m, kInertia); }
-QString toString(Topology t) { return name(t, kTopology); }
-QString toString(BoundHandling b) { return name(b, kBounds); }
-QString toString(StopReason r) { return name(r, kStop); }
+QString nameOf(InertiaMode m) { return name(m, kInertia); }
+QString nameOf(Topology t) { return name(t, kTopology); }
+QString nameOf(BoundHandling b) { return name(b, kBounds); }
+QString nameOf(StopReason r) { return name(r, kStop); }
 std::optional<InertiaMode> inertiaModeFromString(const QString& s) { return lookup(s, kInertia); }
 std::optional<Topology> topologyFromString(const QString& s) { return lookup(s, kTopology); }
 std::optional<BoundHandling> boundHandlingFromString(const QString& s) { return lookup(s, kBounds); }

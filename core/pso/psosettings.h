@@ -22,12 +22,12 @@ enum class BoundHandling {
 };
 enum class StopReason { Converged, MaxIterations, Stalled, TimeBudget, Cancelled, InvalidInput };
 
-QString toString(InertiaMode m);
-QString toString(Topology t);
-QString toString(BoundHandling b);
+QString nameOf(InertiaMode m);
+QString nameOf(Topology t);
+QString nameOf(BoundHandling b);
 /// Stable names used in JSON and by the CLI: converged, max_iterations, stalled, time_budget, cancelled,
 /// invalid_input.
-QString toString(StopReason r);
+QString nameOf(StopReason r);
 std::optional<InertiaMode> inertiaModeFromString(const QString& s);
 std::optional<Topology> topologyFromString(const QString& s);
 std::optional<BoundHandling> boundHandlingFromString(const QString& s);
