@@ -12,8 +12,15 @@ qt_add_library(gaitswarm_core STATIC
     ik/ikproblem.h ik/ikproblem.cpp
     ik/refiner.h ik/refiner.cpp
     ik/iksolver.h ik/iksolver.cpp
+    gait/lipm.h
+    gait/walkplan.h gait/walkplan.cpp
+    gait/gaitparameters.h gait/gaitparameters.cpp
+    gait/gaitframe.h
+    gait/gaitgenerator.h gait/gaitgenerator.cpp
     io/jsonreader.h io/jsonreader.cpp
     io/robotfile.h io/robotfile.cpp
+    io/projectfile.h io/projectfile.cpp
+    io/gaitfile.h io/gaitfile.cpp
 )
 target_include_directories(gaitswarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaitswarm_core PUBLIC Qt6::Core Eigen3::Eigen PRIVATE gaitswarm_warnings)
@@ -24,6 +31,7 @@ qt_add_resources(gaitswarm_core "gaitswarm_robots"
     PREFIX "/gaitswarm"
     BASE "${PROJECT_SOURCE_DIR}/resources"
     FILES "${PROJECT_SOURCE_DIR}/resources/robots/default-biped.json"
+          "${PROJECT_SOURCE_DIR}/resources/projects/default-project.json"
 )
 
 # The build enforces the rule: core may link Eigen and Qt's Core, Concurrent and SerialPort, nothing else.

@@ -1,6 +1,7 @@
 // gaitswarm-cli: IK-PSO and gait generation without a GUI.
 
 #include "cli/clioptions.h"
+#include "cli/gaitcommand.h"
 #include "cli/solvecommand.h"
 
 #include <QCoreApplication>
@@ -18,11 +19,14 @@ int main(int argc, char* argv[])
         "Usage: gaitswarm-cli COMMAND [options]\n\n"
         "Commands:\n"
         "  solve   inverse kinematics of one target (gaitswarm-cli solve --help)\n"
-        "  demo    the default robot's swing foot along one step\n\n"
+        "  gait    generate a walk of N steps and write it (gaitswarm-cli gait --help)\n"
+        "  demo    the built-in walk on the default robot, printed (nothing written)\n\n"
         "Exit codes: 0 converged, 1 not converged (result still printed), 2 bad input.\n");
     try {
         if (command == QLatin1String("solve"))
             return gs::cli::runSolve(args);
+        if (command == QLatin1String("gait"))
+            return gs::cli::runGait(args);
         if (command == QLatin1String("demo"))
             return gs::cli::runDemo(args);
         if (command == QLatin1String("--help") || command == QLatin1String("-h") || command == QLatin1String("help")) {

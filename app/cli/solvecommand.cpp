@@ -2,7 +2,6 @@
 
 #include "cli/clioptions.h"
 #include "ik/iksolver.h"
-#include "kinematics/bipedmodel.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -140,61 +139,6 @@ int runSolve(const QStringList& arguments)
     }
     out().flush();
     return r.converged() ? ExitConverged : ExitNotConverged;
-}
-
-int runDemo(const QStringList& arguments)
-{
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral(
-        "Demonstration on the robot (default: the built-in biped): the swing foot follows one step with its sole "
-        "level, the torso upright and the COM held above the stance foot, frame by frame, each frame warm-started "
-        "from the previous one."));
-    p.addHelpOption();
-    p.addPositionalArgument(QStringLiteral("demo"), QStringLiteral("The command."));
-    addRobotOptions(p);
-    addPsoOptions(p);
-    p.process(arguments);
-    const RobotDescription robot = robotFrom(p);
-    if (robot.type != RobotType::Biped)
-        throw BadInput{QStringLiteral("demo needs a biped robot; %1 is a chain").arg(robot.name)};
-    const IkSettings settings = ikSettingsFrom(p);
-    const auto model = makeModel(robot, Side::Left);
-    IkSolver solver(model, settings);
-
-    const double step = 0.06, lift = 0.02;
-    // Keep the COM where a slight crouch puts it, above the stance foot: the other goals fix the rest.
-    Eigen::VectorXd crouch(BipedModel::kDof);
-    crouch << 0.35, -0.7, 0.35, 0.35, -0.7, 0.35;
-    const Eigen::Vector2d com(0.01, model->pose(crouch).com().y());
-    out() << "GaitSwarm demo: " << robot.name << ", stance left, right foot steps " << step << " m forward, lift "
-          << lift << " m\n";
-    out() << QStringLiteral("%1 %2 %3 %4 %5 %6\n").arg("frame", 5).arg("target x,y (m)", 18).arg("residual (m)", 13)
-                 .arg("status", 15).arg("evals", 6).arg("angles (deg): left hip knee ankle, right hip knee ankle");
-    Eigen::VectorXd previous = crouch;
-    bool all = true;
-    const int frames = 11;
-    for (int f = 0; f < frames; ++f) {
-        const double s = double(f) / (frames - 1);
-        const Eigen::Vector2d target(-step / 2 + step * s, lift * std::sin(std::numbers::pi * s));
-        IkGoal goal;
-        goal.points.push_back({QStringLiteral("swing_foot"), target});
-        goal.angles.push_back({QStringLiteral("swing_sole"), 0.0});
-        goal.angles.push_back({QStringLiteral("torso_pitch"), 0.0});
-        goal.points.push_back({QStringLiteral("com"), com});
-        goal.reference = previous;
-        goal.referenceWeight = 1e-6;
-        const IkResult r = solver.solve(goal, {}, &previous);
-        all = all && r.converged();
-        previous = r.angles;
-        QString angles;
-        for (int i = 0; i < model->dof(); ++i)
-            angles += QStringLiteral(" %1").arg(formatDeg(r.angles[i], 1), 6);
-        out() << QStringLiteral("%1 %2 %3 %4 %5 %6\n").arg(f, 5)
-                     .arg(QStringLiteral("%1,%2").arg(target.x(), 0, 'f', 4).arg(target.y(), 0, 'f', 4), 18)
-                     .arg(r.residual, 13, 'g', 3).arg(nameOf(r.status), 15).arg(r.evaluations, 6).arg(angles);
-    }
-    out().flush();
-    return all ? ExitConverged : ExitNotConverged;
 }
 
 }  // namespace gs::cli

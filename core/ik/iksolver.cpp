@@ -11,12 +11,12 @@ QString IkSettings::validate() const
     if (QString e = pso.validate(); !e.isEmpty())
         return e;
     auto bad = [](const char* field, double v, const char* why) {
-        return QStringLiteral("IK setting %1 = %2: %3").arg(QLatin1String(field)).arg(v).arg(QLatin1String(why));
+        return QStringLiteral("pso.%1 = %2: %3").arg(QLatin1String(field)).arg(v).arg(QLatin1String(why));
     };
     if (!std::isfinite(tolerance) || tolerance <= 0.0)
-        return bad("tolerance", tolerance, "must be > 0 (metres)");
+        return bad("tolerance_m", tolerance, "must be > 0 (metres)");
     if (!std::isfinite(angleTolerance) || angleTolerance <= 0.0)
-        return bad("angle_tolerance", angleTolerance, "must be > 0 (radians)");
+        return bad("angle_tolerance_deg", angleTolerance * 180.0 / 3.14159265358979323846, "must be > 0 (degrees)");
     if (!std::isfinite(refineBelow) || refineBelow <= 0.0)
         return bad("refine_below", refineBelow, "must be > 0 (metres)");
     if (refineEvery < 1)

@@ -57,7 +57,7 @@ double PsoSettings::effectiveC2() const
 QString PsoSettings::validate() const
 {
     auto bad = [](const char* field, double v, const char* why) {
-        return QStringLiteral("PSO setting %1 = %2: %3").arg(QLatin1String(field)).arg(v).arg(QLatin1String(why));
+        return QStringLiteral("pso.%1 = %2: %3").arg(QLatin1String(field)).arg(v).arg(QLatin1String(why));
     };
     const auto finite = [](double v) { return std::isfinite(v); };
     if (particles < 1)
@@ -65,7 +65,7 @@ QString PsoSettings::validate() const
     if (maxIterations < 0)
         return bad("max_iterations", maxIterations, "must be >= 0");
     if (!finite(w) || w < 0.0 || w > 1.5)
-        return bad("inertia", w, "must lie in [0, 1.5]");
+        return bad("w", w, "must lie in [0, 1.5]");
     if (!finite(wStart) || wStart < 0.0 || wStart > 1.5)
         return bad("inertia_start", wStart, "must lie in [0, 1.5]");
     if (!finite(wEnd) || wEnd < 0.0 || wEnd > 1.5)

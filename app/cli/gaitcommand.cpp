@@ -1,0 +1,177 @@
+#include "cli/gaitcommand.h"
+
+#include "cli/clioptions.h"
+#include "io/gaitfile.h"
+#include "io/projectfile.h"
+
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QTextStream>
+
+#include <numbers>
+
+namespace gs::cli {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+void addGaitOptions(QCommandLineParser& p)
+{
+    p.addOptions({
+        {QStringLiteral("project"), QStringLiteral("Project file (docs/project-file.md). Default: the built-in project."), QStringLiteral("FILE")},
+        {QStringLiteral("steps"), QStringLiteral("Number of steps N (the last one closes the feet)."), QStringLiteral("N")},
+        {QStringLiteral("step-length"), QStringLiteral("Step length, metres."), QStringLiteral("M")},
+        {QStringLiteral("period"), QStringLiteral("Step period (single + double support), seconds."), QStringLiteral("S")},
+        {QStringLiteral("rate"), QStringLiteral("Frame rate, 50..200 Hz."), QStringLiteral("HZ")},
+        {QStringLiteral("lift-height"), QStringLiteral("Swing foot apex above the ground, metres."), QStringLiteral("M")},
+        {QStringLiteral("com-height"), QStringLiteral("Inverted-pendulum COM height z_c, metres."), QStringLiteral("M")},
+        {QStringLiteral("double-support"), QStringLiteral("Share of each period in double support (0.02..0.8)."), QStringLiteral("R")},
+    });
+}
+
+Project projectFrom(const QCommandLineParser& p)
+{
+    Project pr;
+    if (p.isSet(QStringLiteral("project"))) {
+        const ProjectLoad l = loadProjectFile(p.value(QStringLiteral("project")));
+        if (!l.project)
+            throw BadInput{l.error};
+        pr = *l.project;
+    } else {
+        pr = defaultProject();
+    }
+    if (p.isSet(QStringLiteral("robot"))) {
+        pr.robot = robotFrom(p);
+        pr.builtinRobot = false;
+    }
+    GaitParameters& g = pr.gait;
+    const auto num = [&](const char* o, double& v, double scale = 1.0) {
+        if (p.isSet(QLatin1String(o)))
+            v = parseNumber(QLatin1String(o), p.value(QLatin1String(o))) * scale;
+    };
+    if (p.isSet(QStringLiteral("steps")))
+        g.steps = int(parseInteger(QStringLiteral("steps"), p.value(QStringLiteral("steps")), 1, 1000));
+    num("step-length", g.stepLength);
+    num("period", g.period);
+    num("rate", g.rate);
+    num("lift-height", g.liftHeight);
+    num("com-height", g.comHeight);
+    num("double-support", g.doubleSupportRatio);
+    g.ik = ikSettingsFrom(p, g.ik);
+    if (const QString e = g.validateFor(pr.robot); !e.isEmpty())
+        throw BadInput{e};
+    return pr;
+}
+
+QString report(const Gait& g)
+{
+    const QualityReport& q = g.quality;
+    const GaitParameters& p = g.parameters;
+    QString s;
+    QTextStream t(&s);
+    const double duration = g.frames.empty() ? 0.0 : g.frames.back().time;
+    t << QStringLiteral("gait        %1 steps of %2 m, period %3 s, %4 Hz: %5 frames over %6 s (%7)\n")
+             .arg(p.steps).arg(p.stepLength).arg(p.period).arg(p.rate).arg(q.frames).arg(duration, 0, 'f', 2).arg(g.robot.name);
+    t << QStringLiteral("converged   %1 of %2 frames\n").arg(q.frames - q.framesNotConverged).arg(q.frames);
+    t << QStringLiteral("stable      %1 of %2 frames (COM projection inside the support polygon), min margin %3 m\n")
+             .arg(q.frames - q.framesUnstable).arg(q.frames).arg(q.minComMargin, 0, 'f', 4);
+    t << QStringLiteral("zmp         min margin %1 m, %2 frames outside the support polygon\n")
+             .arg(q.minZmpMargin, 0, 'f', 4).arg(q.framesZmpOutside);
+    t << QStringLiteral("errors      max COM %1 m, max swing foot %2 m\n").arg(q.maxComError, 0, 'g', 3).arg(q.maxSwingError, 0, 'g', 3);
+    t << QStringLiteral("continuity  max joint step %1 deg, max joint speed %2 deg/s, %3 frames over %4 deg/s\n")
+             .arg(q.maxJointStep / kDeg, 0, 'f', 2).arg(q.maxJointSpeed / kDeg, 0, 'f', 1).arg(q.framesOverSpeed)
+             .arg(p.maxJointSpeed / kDeg, 0, 'f', 0);
+    t << QStringLiteral("re-rooting  max point jump %1 m\n").arg(q.maxRerootJump, 0, 'g', 3);
+    t << QStringLiteral("solver      %1 FK evaluations, %2 ms\n").arg(q.evaluations).arg(q.timeMs, 0, 'f', 1);
+    if (g.cancelled)
+        t << "result      CANCELLED\n";
+    else if (q.ok())
+        t << "result      ok: every frame converged and stable\n";
+    else
+        t << QStringLiteral("result      FLAGGED: %1 frames not converged, %2 unstable\n").arg(q.framesNotConverged).arg(q.framesUnstable);
+    t.flush();
+    return s;
+}
+
+Gait generate(const Project& pr)
+{
+    GaitOutcome o = generateGait(pr.robot, pr.gait);
+    if (!o.gait)
+        throw BadInput{o.error};
+    return std::move(*o.gait);
+}
+}  // namespace
+
+int runGait(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Generate a walk of N steps: the inverted pendulum gives the COM reference, IK-PSO solves every frame. "
+        "Writes FILE.csv (plus FILE.csv.quality.json) or FILE.json and prints the quality report.\n"
+        "Exit codes: 0 every frame converged and stable, 1 otherwise (the file is still written and flagged), "
+        "2 bad input."));
+    p.addHelpOption();
+    p.addPositionalArgument(QStringLiteral("gait"), QStringLiteral("The command."));
+    addRobotOptions(p);
+    addGaitOptions(p);
+    addPsoOptions(p);
+    p.addOptions({
+        {QStringLiteral("out"), QStringLiteral("Output file: .csv or .json (required)."), QStringLiteral("FILE")},
+        {QStringLiteral("json"), QStringLiteral("Print the quality report as one JSON object.")},
+    });
+    p.process(arguments);
+    if (!p.isSet(QStringLiteral("out")))
+        throw BadInput{QStringLiteral("--out FILE.csv|FILE.json is required")};
+    const QString out = p.value(QStringLiteral("out"));
+    const QString suffix = QFileInfo(out).suffix().toLower();
+    if (suffix != QLatin1String("csv") && suffix != QLatin1String("json"))
+        throw BadInput{QStringLiteral("--out %1: the file must end in .csv or .json").arg(out)};
+    const Project pr = projectFrom(p);
+    const Gait g = generate(pr);
+    if (const QString e = saveGait(g, out); !e.isEmpty())
+        throw BadInput{e};
+    QTextStream o(stdout);
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonObject j = qualityToJson(g.quality);
+        j.insert(QStringLiteral("file"), out);
+        o << QJsonDocument(j).toJson(QJsonDocument::Compact) << '\n';
+    } else {
+        o << report(g) << "written     " << out
+          << (suffix == QLatin1String("csv") ? QStringLiteral(" and %1.quality.json").arg(out) : QString()) << '\n';
+    }
+    return g.quality.ok() && !g.cancelled ? ExitConverged : ExitNotConverged;
+}
+
+int runDemo(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "The built-in project's walk on the default robot, printed every 0.1 s, then its quality report "
+        "(nothing is written; use `gait --out` for files)."));
+    p.addHelpOption();
+    p.addPositionalArgument(QStringLiteral("demo"), QStringLiteral("The command."));
+    addRobotOptions(p);
+    addGaitOptions(p);
+    addPsoOptions(p);
+    p.process(arguments);
+    const Gait g = generate(projectFrom(p));
+    QTextStream o(stdout);
+    o << "GaitSwarm demo: IK-PSO walk of " << g.robot.name << "\n";
+    o << QStringLiteral("%1 %2 %3 %4 %5 %6  %7\n").arg("t (s)", 6).arg("phase", 13).arg("COM x (m)", 10).arg("swing x,y (m)", 16)
+             .arg("margin (m)", 10).arg("status", 10).arg("angles (deg): left hip knee ankle, right hip knee ankle");
+    const int every = std::max(1, int(g.parameters.rate / 10));
+    for (size_t i = 0; i < g.frames.size(); i += size_t(every)) {
+        const GaitFrame& f = g.frames[i];
+        QString angles;
+        for (int j = 0; j < f.angles.size(); ++j)
+            angles += QStringLiteral(" %1").arg(f.angles[j] / kDeg, 6, 'f', 1);
+        o << QStringLiteral("%1 %2 %3 %4 %5 %6 %7\n").arg(f.time, 6, 'f', 2).arg(phaseName(f.phase), 13)
+                 .arg(f.com.x(), 10, 'f', 4)
+                 .arg(QStringLiteral("%1,%2").arg(f.swing.x(), 0, 'f', 4).arg(f.swing.y(), 0, 'f', 4), 16)
+                 .arg(f.comMargin, 10, 'f', 4).arg(nameOf(f.status), 10).arg(angles);
+    }
+    o << '\n' << report(g);
+    return g.quality.ok() ? ExitConverged : ExitNotConverged;
+}
+
+}  // namespace gs::cli

@@ -1,0 +1,43 @@
+#pragma once
+// Gait generation (section 3.3, Fig. 3): the walk plan gives the COM and swing-foot references; IK-PSO solves
+// every frame, warm-started from the previous one with a minimal-displacement pull; the chain is re-rooted at
+// the new stance foot when the support leg changes, the joint angles carried over exactly.
+
+#include "gait/gaitframe.h"
+#include "gait/gaitparameters.h"
+#include "kinematics/robotdescription.h"
+
+#include <functional>
+#include <stop_token>
+
+namespace gs {
+
+struct Gait {
+    RobotDescription robot;
+    GaitParameters parameters;
+    std::vector<GaitFrame> frames;
+    QualityReport quality;
+    bool cancelled = false;  ///< stopped early: frames holds what was solved
+};
+
+struct GaitControl {
+    std::stop_token stop;
+    std::function<void(int framesDone, int framesTotal)> progress;
+    bool warmStart = true;  ///< false: every frame solved cold (for benchmarks; continuity suffers)
+};
+
+struct GaitOutcome {
+    std::optional<Gait> gait;
+    QString error;  ///< bad parameters or robot
+};
+
+GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& parameters, const GaitControl& control = {});
+
+/// Recomputes the report (and every derived frame value) from the frames' angles alone, by forward kinematics.
+/// The generator uses it; tests and importers can too.
+void evaluateFrames(const RobotDescription& robot, const GaitParameters& parameters, std::vector<GaitFrame>& frames,
+                    QualityReport& report);
+
+PlanInputs planInputs(const RobotDescription& robot, const GaitParameters& parameters);
+
+}  // namespace gs

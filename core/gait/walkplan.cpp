@@ -1,0 +1,178 @@
+#include "gait/walkplan.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gs {
+
+QString phaseName(GaitPhase p)
+{
+    switch (p) {
+    case GaitPhase::DoubleSupport: return QStringLiteral("double");
+    case GaitPhase::SingleLeft: return QStringLiteral("single_left");
+    case GaitPhase::SingleRight: return QStringLiteral("single_right");
+    }
+    return QString();
+}
+
+namespace {
+/// Cubic Hermite over [0, D]: position, velocity and acceleration at s in [0, D].
+lipm::State hermite(double x0, double v0, double x1, double v1, double D, double s)
+{
+    const double u = s / D;
+    const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
+    const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
+    const double d00 = 6 * u * u - 6 * u, d10 = 3 * u * u - 4 * u + 1, d01 = -6 * u * u + 6 * u, d11 = 3 * u * u - 2 * u;
+    const double a00 = 12 * u - 6, a10 = 6 * u - 4, a01 = -12 * u + 6, a11 = 6 * u - 2;
+    return {h00 * x0 + h10 * D * v0 + h01 * x1 + h11 * D * v1,
+            (d00 * x0 + d10 * D * v0 + d01 * x1 + d11 * D * v1) / D,
+            (a00 * x0 + a10 * D * v0 + a01 * x1 + a11 * D * v1) / (D * D)};
+}
+}  // namespace
+
+WalkPlan::WalkPlan(const PlanInputs& in)
+    : m_in(in)
+    , m_tc(lipm::timeConstant(in.comHeight, in.gravity))
+{
+    const int N = std::max(1, in.steps);
+    const double L = in.stepLength;
+    const double tss = (1.0 - in.doubleSupportRatio) * in.period;
+    const double tds = in.doubleSupportRatio * in.period;
+
+    // Footprints per step: stance x, swing lift-off x, swing landing x.
+    struct Step { Side stance; double p, from, to; };
+    std::vector<Step> steps;
+    double left = 0.0, right = 0.0;
+    for (int k = 1; k <= N; ++k) {
+        const Side swing = (k % 2 == 1) ? Side::Right : Side::Left;
+        double& sw = swing == Side::Right ? right : left;
+        const double st = swing == Side::Right ? left : right;
+        const double landing = (k < N) ? k * L : st;  // the last step closes the feet
+        steps.push_back({other(swing), st, sw, landing});
+        sw = landing;
+    }
+
+    // Single-support COM boundaries: middle of (lift-off, stance) -> middle of (stance, landing), moved by half the
+    // double-support travel on either side; the travel depends on the velocities, so iterate to a fixed point.
+    const auto count = static_cast<size_t>(N);
+    std::vector<double> xs(count), xe(count), vs(count), ve(count), shift(count, 0.0);
+    for (int iter = 0; iter < 50; ++iter) {
+        for (int k = 0; k < N; ++k) {
+            const Step& s = steps[size_t(k)];
+            xs[size_t(k)] = 0.5 * (s.from + s.p) + (k > 0 ? 0.5 * shift[size_t(k - 1)] : 0.0);
+            xe[size_t(k)] = 0.5 * (s.p + s.to) - (k < N - 1 ? 0.5 * shift[size_t(k)] : 0.0);
+            if (k == 0)
+                xs[0] = 0.0;  // from rest over the feet
+            if (k == N - 1)
+                xe[size_t(k)] = s.p;  // the closing step ends with the COM over the stance foot
+            vs[size_t(k)] = lipm::velocityToReach(xs[size_t(k)], xe[size_t(k)], s.p, m_tc, tss);
+            ve[size_t(k)] = lipm::evolve(xs[size_t(k)], vs[size_t(k)], s.p, m_tc, tss).v;
+        }
+        double change = 0.0;
+        for (int k = 0; k + 1 < N; ++k) {
+            const double travel = 0.5 * (ve[size_t(k)] + vs[size_t(k + 1)]) * tds;
+            change = std::max(change, std::abs(travel - shift[size_t(k)]));
+            shift[size_t(k)] = travel;
+        }
+        if (change < 1e-12)
+            break;
+    }
+
+    // The timeline.
+    double t = 0.0;
+    auto push = [&](PhaseSpan ps, double duration) {
+        ps.t0 = t;
+        ps.t1 = t + duration;
+        t = ps.t1;
+        m_phases.push_back(ps);
+    };
+    {
+        PhaseSpan start;
+        start.stance = steps[0].stance;
+        start.stanceX = steps[0].p;
+        start.swingFrom = start.swingTo = steps[0].from;
+        start.x0 = 0.0;
+        start.v0 = 0.0;
+        start.x1 = xs[0];
+        start.v1 = vs[0];
+        push(start, in.settle);
+    }
+    for (int k = 0; k < N; ++k) {
+        const Step& s = steps[size_t(k)];
+        PhaseSpan ss;
+        ss.phase = s.stance == Side::Left ? GaitPhase::SingleLeft : GaitPhase::SingleRight;
+        ss.step = k + 1;
+        ss.stance = s.stance;
+        ss.stanceX = s.p;
+        ss.swingFrom = s.from;
+        ss.swingTo = s.to;
+        ss.x0 = xs[size_t(k)];
+        ss.v0 = vs[size_t(k)];
+        ss.x1 = xe[size_t(k)];
+        ss.v1 = ve[size_t(k)];
+        push(ss, tss);
+        PhaseSpan ds;
+        ds.step = k + 1;
+        ds.stance = s.stance;
+        ds.stanceX = s.p;
+        ds.swingFrom = ds.swingTo = s.to;
+        ds.x0 = xe[size_t(k)];
+        ds.v0 = ve[size_t(k)];
+        const bool last = k == N - 1;
+        ds.x1 = last ? s.p : xs[size_t(k + 1)];
+        ds.v1 = last ? 0.0 : vs[size_t(k + 1)];
+        push(ds, last ? in.settle : tds);
+    }
+}
+
+const PhaseSpan& WalkPlan::phaseAt(double t) const
+{
+    for (const PhaseSpan& p : m_phases)
+        if (t < p.t1)
+            return p;
+    return m_phases.back();
+}
+
+lipm::State WalkPlan::comX(double t) const
+{
+    const PhaseSpan& p = phaseAt(t);
+    const double s = std::clamp(t, p.t0, p.t1) - p.t0;
+    if (p.phase == GaitPhase::DoubleSupport)
+        return hermite(p.x0, p.v0, p.x1, p.v1, p.t1 - p.t0, s);
+    return lipm::evolve(p.x0, p.v0, p.stanceX, m_tc, s);
+}
+
+double WalkPlan::zmp(double t) const
+{
+    const lipm::State c = comX(t);
+    return lipm::zmp(c.x, c.a, m_in.comHeight, m_in.gravity);
+}
+
+Eigen::Vector2d WalkPlan::swingFoot(double t) const
+{
+    const PhaseSpan& p = phaseAt(t);
+    if (p.phase == GaitPhase::DoubleSupport)
+        return {p.swingTo, 0.0};
+    const double s = std::clamp((t - p.t0) / (p.t1 - p.t0), 0.0, 1.0);
+    const double x = p.swingFrom + (p.swingTo - p.swingFrom) * minimumJerk(s);
+    const double a = m_in.apexPhase;
+    const double y = m_in.liftHeight * (s <= a ? minimumJerk(s / a) : minimumJerk((1.0 - s) / (1.0 - a)));
+    return {x, y};
+}
+
+double WalkPlan::footX(Side side, double t) const
+{
+    const PhaseSpan& p = phaseAt(t);
+    return side == p.stance ? p.stanceX : swingFoot(t).x();
+}
+
+std::pair<double, double> WalkPlan::supportPolygon(double t) const
+{
+    const PhaseSpan& p = phaseAt(t);
+    if (p.phase != GaitPhase::DoubleSupport)
+        return {p.stanceX - m_in.heel, p.stanceX + m_in.toe};
+    const double a = p.stanceX, b = p.swingTo;
+    return {std::min(a, b) - m_in.heel, std::max(a, b) + m_in.toe};
+}
+
+}  // namespace gs

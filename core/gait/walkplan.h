@@ -1,0 +1,82 @@
+#pragma once
+// The plan of a walk of N steps: footprints, phases, the COM reference from the inverted pendulum and the
+// swing-foot reference. Pure functions of time; no kinematics.
+//
+// Footprints: both feet start side by side at x = 0. Step k (1-based) swings the right foot when k is odd,
+// the left when even. Steps 1..N-1 land the swing foot k * stepLength ahead of the start; the last step
+// closes the feet (lands beside the stance foot), so the walk ends standing, as it began.
+//
+// Timeline: settle (double support, from rest), then per step a single support of (1 - ratio) * period,
+// a double support of ratio * period between steps, and a final settle (double support, to rest).
+//
+// COM x: in each single support the LIPM over the stance ankle, with the walk-primitive boundary conditions
+// (from the middle between lift-off footprint and stance foot to the middle between stance foot and landing
+// footprint, moved by the double support's travel); in double support a cubic Hermite joining position and
+// velocity; so position and velocity are continuous over the whole walk, from rest to rest.
+// COM y: the constant pendulum height z_c.
+
+#include "gait/lipm.h"
+#include "kinematics/bipedmodel.h"
+
+#include <Eigen/Core>
+#include <QString>
+
+#include <vector>
+
+namespace gs {
+
+enum class GaitPhase { DoubleSupport, SingleLeft, SingleRight };  ///< Single<Side>: that side is the stance
+QString phaseName(GaitPhase p);  ///< "double", "single_left", "single_right"
+
+struct PlanInputs {
+    int steps = 4;
+    double stepLength = 0.04;       ///< m
+    double period = 0.8;            ///< s per step (single + double support)
+    double doubleSupportRatio = 0.2;
+    double settle = 0.8;            ///< s of double support at the start and at the end
+    double liftHeight = 0.02;       ///< m
+    double apexPhase = 0.5;         ///< fraction of the swing at which the foot is highest
+    double comHeight = 0.145;       ///< z_c, m
+    double gravity = 9.81;          ///< m/s^2
+    double heel = 0.035, toe = 0.065;  ///< m, the sole around the ankle (for the support polygon)
+};
+
+/// One phase of the walk, [t0, t1].
+struct PhaseSpan {
+    GaitPhase phase = GaitPhase::DoubleSupport;
+    double t0 = 0.0, t1 = 0.0;
+    int step = 0;             ///< 1..N in single support and in the double support that follows it; 0 at the start
+    Side stance = Side::Left; ///< the foot the chain is rooted at (in double support: the last single support's)
+    double stanceX = 0.0;     ///< stance ankle x, m
+    double swingFrom = 0.0, swingTo = 0.0;  ///< swing foot x at lift-off and landing (equal in double support)
+    // COM segment: LIPM (single support) or cubic Hermite (double support).
+    double x0 = 0.0, v0 = 0.0, x1 = 0.0, v1 = 0.0;
+};
+
+class WalkPlan {
+public:
+    explicit WalkPlan(const PlanInputs& in);
+
+    const PlanInputs& inputs() const { return m_in; }
+    double duration() const { return m_phases.back().t1; }
+    const std::vector<PhaseSpan>& phases() const { return m_phases; }
+    const PhaseSpan& phaseAt(double t) const;
+
+    lipm::State comX(double t) const;         ///< reference COM x, velocity, acceleration
+    Eigen::Vector2d com(double t) const { return {comX(t).x, m_in.comHeight}; }
+    double zmp(double t) const;               ///< reference ZMP x (cart-table model)
+    Eigen::Vector2d swingFoot(double t) const;  ///< the non-stance foot's sole point (on its footprint in double support)
+    /// Feet x (sole points under the ankles) at time t, and the support polygon's x interval.
+    double footX(Side s, double t) const;
+    std::pair<double, double> supportPolygon(double t) const;
+
+private:
+    PlanInputs m_in;
+    double m_tc = 0.0;
+    std::vector<PhaseSpan> m_phases;
+};
+
+/// Minimum-jerk blend: 0 -> 1 with zero velocity and acceleration at both ends.
+inline double minimumJerk(double u) { return u * u * u * (10.0 + u * (-15.0 + 6.0 * u)); }
+
+}  // namespace gs

@@ -1,0 +1,261 @@
+#include "io/gaitfile.h"
+
+#include "io/jsonreader.h"
+#include "io/projectfile.h"
+#include "io/robotfile.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QLocale>
+#include <QSaveFile>
+
+#include <numbers>
+
+namespace gs {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+const char* const kJoints[] = {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"};
+
+QString num(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
+QJsonArray pair(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+
+QString writeAtomically(const QString& path, const QByteArray& data)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
+    f.write(data);
+    if (!f.commit())
+        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
+    return QString();
+}
+
+std::optional<GaitPhase> phaseFromName(const QString& s)
+{
+    for (GaitPhase p : {GaitPhase::DoubleSupport, GaitPhase::SingleLeft, GaitPhase::SingleRight})
+        if (phaseName(p) == s)
+            return p;
+    return std::nullopt;
+}
+}  // namespace
+
+QStringList gaitCsvColumns()
+{
+    QStringList c{QStringLiteral("time_s"), QStringLiteral("phase"), QStringLiteral("step"), QStringLiteral("stance")};
+    for (const char* j : kJoints)
+        c << QStringLiteral("%1_deg").arg(QLatin1String(j));
+    c << QStringLiteral("com_ref_x_m") << QStringLiteral("com_ref_y_m") << QStringLiteral("com_x_m") << QStringLiteral("com_y_m")
+      << QStringLiteral("swing_ref_x_m") << QStringLiteral("swing_ref_y_m") << QStringLiteral("swing_x_m") << QStringLiteral("swing_y_m")
+      << QStringLiteral("zmp_ref_x_m") << QStringLiteral("zmp_x_m") << QStringLiteral("support_min_x_m") << QStringLiteral("support_max_x_m")
+      << QStringLiteral("com_margin_m") << QStringLiteral("zmp_margin_m") << QStringLiteral("ankle_torque_nm")
+      << QStringLiteral("status") << QStringLiteral("residual_m") << QStringLiteral("iterations") << QStringLiteral("evaluations")
+      << QStringLiteral("stable");
+    return c;
+}
+
+QByteArray gaitToCsv(const Gait& gait)
+{
+    QString out = gaitCsvColumns().join(u',') + u'\n';
+    for (const GaitFrame& f : gait.frames) {
+        QStringList row{num(f.time), phaseName(f.phase), QString::number(f.step), sideName(f.stance)};
+        for (int j = 0; j < f.angles.size(); ++j)
+            row << num(f.angles[j] / kDeg);
+        row << num(f.comRef.x()) << num(f.comRef.y()) << num(f.com.x()) << num(f.com.y()) << num(f.swingRef.x())
+            << num(f.swingRef.y()) << num(f.swing.x()) << num(f.swing.y()) << num(f.zmpRef) << num(f.zmp)
+            << num(f.supportMin) << num(f.supportMax) << num(f.comMargin) << num(f.zmpMargin) << num(f.ankleTorque)
+            << nameOf(f.status) << num(f.residual) << QString::number(f.iterations) << QString::number(f.evaluations)
+            << QString::number(int(f.stable()));
+        out += row.join(u',') + u'\n';
+    }
+    return out.toUtf8();
+}
+
+QJsonObject qualityToJson(const QualityReport& q)
+{
+    return {{QStringLiteral("ok"), q.ok()},
+            {QStringLiteral("frames"), q.frames},
+            {QStringLiteral("frames_not_converged"), q.framesNotConverged},
+            {QStringLiteral("frames_unstable"), q.framesUnstable},
+            {QStringLiteral("frames_zmp_outside"), q.framesZmpOutside},
+            {QStringLiteral("frames_over_speed"), q.framesOverSpeed},
+            {QStringLiteral("max_com_error_m"), q.maxComError},
+            {QStringLiteral("max_swing_error_m"), q.maxSwingError},
+            {QStringLiteral("min_com_margin_m"), q.minComMargin},
+            {QStringLiteral("min_zmp_margin_m"), q.minZmpMargin},
+            {QStringLiteral("max_joint_step_deg"), q.maxJointStep / kDeg},
+            {QStringLiteral("max_joint_speed_deg_s"), q.maxJointSpeed / kDeg},
+            {QStringLiteral("max_reroot_jump_m"), q.maxRerootJump},
+            {QStringLiteral("evaluations"), double(q.evaluations)},
+            {QStringLiteral("time_ms"), q.timeMs}};
+}
+
+QJsonObject gaitToJson(const Gait& gait)
+{
+    QJsonArray frames;
+    for (const GaitFrame& f : gait.frames) {
+        QJsonArray angles;
+        for (int j = 0; j < f.angles.size(); ++j)
+            angles.append(f.angles[j] / kDeg);
+        frames.append(QJsonObject{{QStringLiteral("time_s"), f.time},
+                                  {QStringLiteral("phase"), phaseName(f.phase)},
+                                  {QStringLiteral("step"), f.step},
+                                  {QStringLiteral("stance"), sideName(f.stance)},
+                                  {QStringLiteral("angles_deg"), angles},
+                                  {QStringLiteral("com_ref"), pair(f.comRef)},
+                                  {QStringLiteral("com"), pair(f.com)},
+                                  {QStringLiteral("swing_ref"), pair(f.swingRef)},
+                                  {QStringLiteral("swing"), pair(f.swing)},
+                                  {QStringLiteral("zmp_ref_x"), f.zmpRef},
+                                  {QStringLiteral("zmp_x"), f.zmp},
+                                  {QStringLiteral("support_x"), QJsonArray{f.supportMin, f.supportMax}},
+                                  {QStringLiteral("com_margin_m"), f.comMargin},
+                                  {QStringLiteral("zmp_margin_m"), f.zmpMargin},
+                                  {QStringLiteral("ankle_torque_nm"), f.ankleTorque},
+                                  {QStringLiteral("status"), nameOf(f.status)},
+                                  {QStringLiteral("residual_m"), f.residual},
+                                  {QStringLiteral("iterations"), f.iterations},
+                                  {QStringLiteral("evaluations"), double(f.evaluations)}});
+    }
+    QJsonArray joints;
+    for (const char* j : kJoints)
+        joints.append(QLatin1String(j));
+    return {{QStringLiteral("format"), QStringLiteral("gaitswarm-gait")},
+            {QStringLiteral("version"), kGaitFormatVersion},
+            {QStringLiteral("robot"), robotToJson(gait.robot)},
+            {QStringLiteral("gait"), gaitParametersToJson(gait.parameters)},
+            {QStringLiteral("pso"), psoSettingsToJson(gait.parameters.ik)},
+            {QStringLiteral("cancelled"), gait.cancelled},
+            {QStringLiteral("quality"), qualityToJson(gait.quality)},
+            {QStringLiteral("joints"), joints},
+            {QStringLiteral("frames"), frames}};
+}
+
+QString saveGait(const Gait& gait, const QString& path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("json"))
+        return writeAtomically(path, QJsonDocument(gaitToJson(gait)).toJson(QJsonDocument::Indented));
+    if (suffix != QLatin1String("csv"))
+        return QStringLiteral("%1: unknown gait file type \"%2\" (expected .csv or .json)").arg(path, suffix);
+    if (QString e = writeAtomically(path, gaitToCsv(gait)); !e.isEmpty())
+        return e;
+    QJsonObject report = qualityToJson(gait.quality);
+    report.insert(QStringLiteral("format"), QStringLiteral("gaitswarm-gait-quality"));
+    report.insert(QStringLiteral("version"), kGaitFormatVersion);
+    report.insert(QStringLiteral("gait_file"), QFileInfo(path).fileName());
+    return writeAtomically(path + QStringLiteral(".quality.json"), QJsonDocument(report).toJson(QJsonDocument::Indented));
+}
+
+GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
+{
+    JsonReader r(fileLabel);
+    const std::optional<QJsonObject> root = r.parse(json);
+    if (!root)
+        return {std::nullopt, r.error()};
+    r.onlyKeys(*root, QString(), {"format", "version", "robot", "gait", "pso", "cancelled", "quality", "joints", "frames"});
+    const QString format = r.string(*root, "format", QString());
+    if (r.ok() && format != QLatin1String("gaitswarm-gait"))
+        r.fail(QStringLiteral("format"), QJsonValue(format), QStringLiteral("must be \"gaitswarm-gait\""));
+    const int version = r.integer(*root, "version", QString());
+    if (r.ok() && version != kGaitFormatVersion)
+        r.fail(QStringLiteral("version"), QString::number(version),
+               QStringLiteral("unsupported version (this build reads version %1)").arg(kGaitFormatVersion));
+    if (!r.ok())
+        return {std::nullopt, r.error()};
+    Gait g;
+    RobotLoad robot = parseRobot(r.object(*root, "robot", QString()), fileLabel, QStringLiteral("robot"));
+    if (!robot.robot)
+        return {std::nullopt, r.ok() ? robot.error : r.error()};
+    g.robot = *robot.robot;
+    if (QString e = readGaitParameters(*root, fileLabel, g.parameters); !e.isEmpty())
+        return {std::nullopt, e};
+    g.cancelled = root->value(QLatin1String("cancelled")).toBool();
+    const QJsonArray frames = r.array(*root, "frames", QString());
+    for (qsizetype i = 0; r.ok() && i < frames.size(); ++i) {
+        const QString path = JsonReader::index(QStringLiteral("frames"), i);
+        const QJsonObject o = frames[i].toObject();
+        GaitFrame f;
+        f.time = r.number(o, "time_s", path);
+        const auto phase = phaseFromName(r.string(o, "phase", path));
+        if (r.ok() && !phase)
+            r.fail(JsonReader::join(path, QStringLiteral("phase")), o.value(QLatin1String("phase")),
+                   QStringLiteral("expected double, single_left or single_right"));
+        f.phase = phase.value_or(GaitPhase::DoubleSupport);
+        f.step = r.integer(o, "step", path);
+        const QString stance = r.string(o, "stance", path);
+        if (r.ok() && stance != QLatin1String("left") && stance != QLatin1String("right"))
+            r.fail(JsonReader::join(path, QStringLiteral("stance")), o.value(QLatin1String("stance")), QStringLiteral("expected left or right"));
+        f.stance = stance == QLatin1String("right") ? Side::Right : Side::Left;
+        const QJsonArray angles = r.array(o, "angles_deg", path);
+        if (r.ok() && angles.size() != BipedModel::kDof)
+            r.fail(JsonReader::join(path, QStringLiteral("angles_deg")), QJsonValue(angles), QStringLiteral("must hold 6 angles"));
+        f.angles.resize(BipedModel::kDof);
+        for (int j = 0; r.ok() && j < BipedModel::kDof; ++j)
+            f.angles[j] = r.numberAt(angles[j], JsonReader::index(JsonReader::join(path, QStringLiteral("angles_deg")), j)) * kDeg;
+        auto vec = [&](const char* key) {
+            const QJsonArray a = r.array(o, key, path);
+            if (r.ok() && a.size() != 2)
+                r.fail(JsonReader::join(path, QString::fromLatin1(key)), QJsonValue(a), QStringLiteral("must be [x, y]"));
+            return r.ok() ? Eigen::Vector2d(r.numberAt(a[0], path), r.numberAt(a[1], path)) : Eigen::Vector2d::Zero();
+        };
+        f.comRef = vec("com_ref");
+        f.com = vec("com");
+        f.swingRef = vec("swing_ref");
+        f.swing = vec("swing");
+        f.zmpRef = r.number(o, "zmp_ref_x", path);
+        f.zmp = r.number(o, "zmp_x", path);
+        const Eigen::Vector2d support = vec("support_x");
+        f.supportMin = support.x();
+        f.supportMax = support.y();
+        f.comMargin = r.number(o, "com_margin_m", path);
+        f.zmpMargin = r.number(o, "zmp_margin_m", path);
+        f.ankleTorque = r.number(o, "ankle_torque_nm", path);
+        const auto status = stopReasonFromString(r.string(o, "status", path));
+        if (r.ok() && !status)
+            r.fail(JsonReader::join(path, QStringLiteral("status")), o.value(QLatin1String("status")), QStringLiteral("unknown status"));
+        f.status = status.value_or(StopReason::InvalidInput);
+        f.residual = r.number(o, "residual_m", path);
+        f.iterations = r.integer(o, "iterations", path);
+        f.evaluations = r.number(o, "evaluations", path);
+        g.frames.push_back(f);
+    }
+    if (!r.ok())
+        return {std::nullopt, r.error()};
+    // The stored report, as written (evaluateFrames() recomputes one from the angles, for a check).
+    const QJsonObject q = r.object(*root, "quality", QString());
+    const QString qp = QStringLiteral("quality");
+    QualityReport& rep = g.quality;
+    rep.frames = r.integer(q, "frames", qp);
+    rep.framesNotConverged = r.integer(q, "frames_not_converged", qp);
+    rep.framesUnstable = r.integer(q, "frames_unstable", qp);
+    rep.framesZmpOutside = r.integer(q, "frames_zmp_outside", qp);
+    rep.framesOverSpeed = r.integer(q, "frames_over_speed", qp);
+    rep.maxComError = r.number(q, "max_com_error_m", qp);
+    rep.maxSwingError = r.number(q, "max_swing_error_m", qp);
+    rep.minComMargin = r.number(q, "min_com_margin_m", qp);
+    rep.minZmpMargin = r.number(q, "min_zmp_margin_m", qp);
+    rep.maxJointStep = r.number(q, "max_joint_step_deg", qp) * kDeg;
+    rep.maxJointSpeed = r.number(q, "max_joint_speed_deg_s", qp) * kDeg;
+    rep.maxRerootJump = r.number(q, "max_reroot_jump_m", qp);
+    rep.evaluations = (long long)r.number(q, "evaluations", qp);
+    rep.timeMs = r.number(q, "time_ms", qp);
+    if (r.ok() && rep.frames != int(g.frames.size()))
+        r.fail(QStringLiteral("quality.frames"), q.value(QLatin1String("frames")),
+               QStringLiteral("the file holds %1 frames").arg(g.frames.size()));
+    if (!r.ok())
+        return {std::nullopt, r.error()};
+    return {g, QString()};
+}
+
+GaitLoad loadGaitJson(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {std::nullopt, QStringLiteral("%1: cannot read: %2").arg(path, f.errorString())};
+    return parseGaitJson(f.readAll(), path);
+}
+
+}  // namespace gs

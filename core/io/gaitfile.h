@@ -1,0 +1,37 @@
+#pragma once
+// Gait files (schema: docs/gait-file.md).
+// CSV: a header row and one row per frame, angles in degrees, positions in metres: readable as-is by a
+//   spreadsheet, pandas or PlotJuggler. Its quality report goes beside it, in FILE.quality.json.
+// JSON: "format": "gaitswarm-gait", "version": 1, with the robot, the parameters, the quality report and the
+//   frames; it reads back exactly: every value as stored (angles to the last bit a degree conversion keeps).
+// Writes are atomic (QSaveFile).
+
+#include "gait/gaitgenerator.h"
+
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace gs {
+
+inline constexpr int kGaitFormatVersion = 1;
+
+/// The CSV columns, in order (documented in docs/gait-file.md).
+QStringList gaitCsvColumns();
+QByteArray gaitToCsv(const Gait& gait);
+QJsonObject qualityToJson(const QualityReport& q);
+QJsonObject gaitToJson(const Gait& gait);
+
+/// Writes FILE.csv (plus FILE.csv.quality.json) or FILE.json by the suffix. Empty on success.
+QString saveGait(const Gait& gait, const QString& path);
+
+struct GaitLoad {
+    std::optional<Gait> gait;
+    QString error;
+};
+GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel);
+GaitLoad loadGaitJson(const QString& path);
+
+}  // namespace gs

@@ -1,0 +1,43 @@
+#pragma once
+// Project files: a robot plus gait parameters and PSO settings. JSON, "format": "gaitswarm-project",
+// "version": 1 (schema: docs/project-file.md). Every gait/pso field is optional with the documented default;
+// unknown fields are rejected.
+
+#include "gait/gaitparameters.h"
+#include "kinematics/robotdescription.h"
+
+#include <QJsonObject>
+#include <QString>
+
+#include <optional>
+
+namespace gs {
+
+inline constexpr int kProjectFormatVersion = 1;
+inline const char* const kDefaultProjectResource = ":/gaitswarm/projects/default-project.json";
+
+struct Project {
+    RobotDescription robot;
+    bool builtinRobot = false;  ///< "robot": "default" in the file
+    GaitParameters gait;
+};
+
+struct ProjectLoad {
+    std::optional<Project> project;
+    QString error;  ///< "file: json.path = value: reason"
+};
+
+ProjectLoad loadProjectFile(const QString& path);
+ProjectLoad parseProject(const QByteArray& json, const QString& fileLabel);
+Project defaultProject();
+
+/// {"gait": {...}, "pso": {...}} members, shared with gait files.
+QJsonObject gaitParametersToJson(const GaitParameters& p);
+QJsonObject psoSettingsToJson(const IkSettings& s);
+/// Reads the "gait" and "pso" members of `root` (either may be absent) over the defaults.
+QString readGaitParameters(const QJsonObject& root, const QString& fileLabel, GaitParameters& out);
+
+QJsonObject projectToJson(const Project& p);
+QString saveProjectFile(const Project& p, const QString& path);  ///< atomic; empty on success
+
+}  // namespace gs
