@@ -110,7 +110,7 @@ private Q_SLOTS:
         QTest::addRow("unknown point") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--point"), QStringLiteral("nose")} << "unknown point \"nose\"";
         QTest::addRow("zero particles") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--particles"), QStringLiteral("0")} << "--particles 0: must lie in [1,";
         QTest::addRow("c1 out of range") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--c1"), QStringLiteral("9")} << "c1 = 9";
-        QTest::addRow("negative tolerance") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--tolerance"), QStringLiteral("-1")} << "tolerance = -1";
+        QTest::addRow("negative tolerance") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--tolerance"), QStringLiteral("-1")} << "pso.tolerance_m = -1";
         QTest::addRow("missing robot file") << QStringList{s, QStringLiteral("--robot"), QStringLiteral("/no/robot.json"), QStringLiteral("--target"), QStringLiteral("0.1,0.1")} << "/no/robot.json: cannot read";
         QTest::addRow("unknown command") << QStringList{QStringLiteral("fly")} << "unknown command \"fly\"";
     }
@@ -137,6 +137,57 @@ private Q_SLOTS:
         QVERIFY2(QString::fromUtf8(r.err).contains(path + QStringLiteral(": links[0].length = -1: must be > 0")), r.err.constData());
     }
 
+    void gaitWritesFilesAndReports()
+    {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("walk.csv"));
+        const Run r = cli({QStringLiteral("gait"), QStringLiteral("--steps"), QStringLiteral("3"), QStringLiteral("--out"), csv});
+        QVERIFY2(r.code == 0, r.out.constData());
+        QVERIFY(r.out.contains("result      ok"));
+        QVERIFY(QFile::exists(csv) && QFile::exists(csv + QStringLiteral(".quality.json")));
+        const QString json = dir.filePath(QStringLiteral("walk.json"));
+        const Run j = cli({QStringLiteral("gait"), QStringLiteral("--rate"), QStringLiteral("50"), QStringLiteral("--out"), json, QStringLiteral("--json")});
+        QCOMPARE(j.code, 0);
+        const QJsonObject report = QJsonDocument::fromJson(j.out).object();
+        QCOMPARE(report.value(QLatin1String("ok")).toBool(), true);
+        QCOMPARE(report.value(QLatin1String("frames_not_converged")).toInt(), 0);
+        QFile f(json);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject gait = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(gait.value(QLatin1String("format")).toString(), QStringLiteral("gaitswarm-gait"));
+        QCOMPARE(gait.value(QLatin1String("frames")).toArray().size(), report.value(QLatin1String("frames")).toInt());
+    }
+
+    void gaitThatCannotConvergeIsWrittenAndFlagged()
+    {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("long.csv"));
+        const Run r = cli({QStringLiteral("gait"), QStringLiteral("--steps"), QStringLiteral("2"), QStringLiteral("--step-length"),
+                           QStringLiteral("0.3"), QStringLiteral("--stall"), QStringLiteral("30"), QStringLiteral("--restarts"),
+                           QStringLiteral("0"), QStringLiteral("--out"), csv});
+        QCOMPARE(r.code, 1);
+        QVERIFY(r.out.contains("FLAGGED"));
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY(text.contains(",stalled,") || text.contains(",max_iterations,"));
+    }
+
+    void gaitBadInputExitsTwo_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        const QString g = QStringLiteral("gait");
+        QTest::addRow("no out") << QStringList{g} << "--out FILE.csv|FILE.json is required";
+        QTest::addRow("bad suffix") << QStringList{g, QStringLiteral("--out"), QStringLiteral("/tmp/x.txt")} << "must end in .csv or .json";
+        QTest::addRow("rate") << QStringList{g, QStringLiteral("--rate"), QStringLiteral("300"), QStringLiteral("--out"), QStringLiteral("/tmp/x.csv")} << "rate = 300: must lie in [50, 200] Hz";
+        QTest::addRow("steps") << QStringList{g, QStringLiteral("--steps"), QStringLiteral("-1"), QStringLiteral("--out"), QStringLiteral("/tmp/x.csv")} << "--steps -1: must lie in [1, 1000]";
+        QTest::addRow("project missing") << QStringList{g, QStringLiteral("--project"), QStringLiteral("/no/p.json"), QStringLiteral("--out"), QStringLiteral("/tmp/x.csv")} << "/no/p.json: cannot read";
+        QTest::addRow("chain robot") << QStringList{g, QStringLiteral("--robot"), kArm, QStringLiteral("--out"), QStringLiteral("/tmp/x.csv")} << "gaits need a biped";
+        QTest::addRow("unwritable") << QStringList{g, QStringLiteral("--out"), QStringLiteral("/no/such/dir/x.csv")} << "/no/such/dir/x.csv: cannot write";
+    }
+    void gaitBadInputExitsTwo() { badInputExitsTwo(); }
+
     void helpDocumentsEveryOption()
     {
         const Run r = cli({QStringLiteral("solve"), QStringLiteral("--help")});
@@ -146,6 +197,11 @@ private Q_SLOTS:
                                    "--tolerance", "--stall", "--restarts", "--time-budget", "--no-refine", "--seed", "--json"})
             QVERIFY2(r.out.contains(option), option);
         QVERIFY(r.out.contains("Exit codes"));
+        const Run g = cli({QStringLiteral("gait"), QStringLiteral("--help")});
+        QCOMPARE(g.code, 0);
+        for (const char* option : {"--project", "--robot", "--steps", "--step-length", "--period", "--rate", "--seed", "--out",
+                                   "--lift-height", "--com-height", "--double-support", "--json"})
+            QVERIFY2(g.out.contains(option), option);
         QCOMPARE(cli({QStringLiteral("--help")}).code, 0);
     }
 };

@@ -1,0 +1,294 @@
+// The walk plan (LIPM, continuity, swing trajectory) and the generated gait checked by independent FK.
+
+#include "gait/gaitgenerator.h"
+#include "io/projectfile.h"
+#include "io/robotfile.h"
+#include "support/bipedfk.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace gs;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// RK4 integration of x'' = (x - p) / Tc^2.
+std::pair<double, double> integrate(double x, double v, double p, double Tc, double T, int n)
+{
+    const double h = T / n;
+    auto acc = [&](double xx) { return (xx - p) / (Tc * Tc); };
+    for (int i = 0; i < n; ++i) {
+        const double k1x = v, k1v = acc(x);
+        const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x);
+        const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x);
+        const double k4x = v + h * k3v, k4v = acc(x + h * k3x);
+        x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+        v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    }
+    return {x, v};
+}
+
+const Gait& defaultGait()
+{
+    static const Gait g = [] {
+        const Project p = defaultProject();
+        GaitOutcome o = generateGait(p.robot, p.gait);
+        if (!o.gait)
+            qFatal("default gait failed: %s", qPrintable(o.error));
+        return *o.gait;
+    }();
+    return g;
+}
+}  // namespace
+
+class TestGait : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void lipmClosedFormMatchesIntegration()
+    {
+        const double Tc = lipm::timeConstant(0.145, 9.81);
+        for (const auto& [x0, v0, p] : {std::tuple{-0.02, 0.1, 0.0}, std::tuple{0.05, -0.03, 0.04}, std::tuple{0.0, 0.0, 0.01}}) {
+            for (double T : {0.1, 0.32, 0.64}) {
+                const auto [x, v] = integrate(x0, v0, p, Tc, T, 20000);
+                const lipm::State s = lipm::evolve(x0, v0, p, Tc, T);
+                QVERIFY2(std::abs(s.x - x) < 1e-10 && std::abs(s.v - v) < 1e-10,
+                         qPrintable(QStringLiteral("T %1: %2 vs %3").arg(T).arg(s.x, 0, 'g', 15).arg(x, 0, 'g', 15)));
+                QVERIFY(std::abs(s.a - (s.x - p) / (Tc * Tc)) < 1e-12);
+            }
+        }
+        // The boundary-value primitive lands where asked.
+        const double v = lipm::velocityToReach(-0.02, 0.03, 0.0, Tc, 0.64);
+        QVERIFY(std::abs(lipm::evolve(-0.02, v, 0.0, Tc, 0.64).x - 0.03) < 1e-14);
+        // Cart-table ZMP of a pure LIPM motion is the pivot.
+        const lipm::State s = lipm::evolve(-0.02, v, 0.013, Tc, 0.3);
+        QVERIFY(std::abs(lipm::zmp(s.x, s.a, 0.145, 9.81) - 0.013) < 1e-14);
+    }
+
+    void comReferenceIsContinuousFromRestToRest()
+    {
+        PlanInputs in;
+        in.steps = 5;
+        const WalkPlan plan(in);
+        QCOMPARE(plan.comX(0).x, 0.0);
+        QCOMPARE(plan.comX(0).v, 0.0);
+        const lipm::State end = plan.comX(plan.duration());
+        QVERIFY(std::abs(end.v) < 1e-12);
+        QVERIFY(std::abs(end.x - 4 * in.stepLength) < 1e-12);  // over the closed feet, 4 steps ahead
+        const double eps = 1e-9;
+        for (const PhaseSpan& ph : plan.phases()) {
+            if (ph.t1 >= plan.duration())
+                continue;
+            const lipm::State a = plan.comX(ph.t1 - eps), b = plan.comX(ph.t1 + eps);
+            QVERIFY2(std::abs(a.x - b.x) < 1e-9, qPrintable(QStringLiteral("position jump at %1 s").arg(ph.t1)));
+            QVERIFY2(std::abs(a.v - b.v) < 1e-6, qPrintable(QStringLiteral("velocity jump at %1 s: %2 vs %3").arg(ph.t1).arg(a.v).arg(b.v)));
+        }
+        // In single support the reference ZMP is the stance ankle: the pendulum's pivot.
+        for (const PhaseSpan& ph : plan.phases())
+            if (ph.phase != GaitPhase::DoubleSupport)
+                QVERIFY(std::abs(plan.zmp(0.5 * (ph.t0 + ph.t1)) - ph.stanceX) < 1e-12);
+    }
+
+    void footprintsAlternateAndClose()
+    {
+        PlanInputs in;
+        in.steps = 4;
+        in.stepLength = 0.05;
+        const WalkPlan plan(in);
+        std::vector<std::tuple<GaitPhase, double, double, double>> singles;
+        for (const PhaseSpan& ph : plan.phases())
+            if (ph.phase != GaitPhase::DoubleSupport)
+                singles.emplace_back(ph.phase, ph.stanceX, ph.swingFrom, ph.swingTo);
+        QCOMPARE(singles.size(), size_t(4));
+        const std::tuple<GaitPhase, double, double, double> expected[] = {
+            {GaitPhase::SingleLeft, 0.0, 0.0, 0.05},    // the right foot first
+            {GaitPhase::SingleRight, 0.05, 0.0, 0.10},
+            {GaitPhase::SingleLeft, 0.10, 0.05, 0.15},
+            {GaitPhase::SingleRight, 0.15, 0.10, 0.15},  // the last step closes the feet
+        };
+        for (size_t k = 0; k < 4; ++k) {
+            QCOMPARE(std::get<0>(singles[k]), std::get<0>(expected[k]));
+            QVERIFY(std::abs(std::get<1>(singles[k]) - std::get<1>(expected[k])) < 1e-15);
+            QVERIFY(std::abs(std::get<2>(singles[k]) - std::get<2>(expected[k])) < 1e-15);
+            QVERIFY(std::abs(std::get<3>(singles[k]) - std::get<3>(expected[k])) < 1e-15);
+        }
+        QCOMPARE(plan.footX(Side::Left, plan.duration()), plan.footX(Side::Right, plan.duration()));
+    }
+
+    void swingTrajectoryEndConditions()
+    {
+        PlanInputs in;
+        in.liftHeight = 0.02;
+        in.apexPhase = 0.4;
+        const WalkPlan plan(in);
+        const double h = 1e-6;
+        for (const PhaseSpan& ph : plan.phases()) {
+            if (ph.phase == GaitPhase::DoubleSupport)
+                continue;
+            const Eigen::Vector2d a = plan.swingFoot(ph.t0), b = plan.swingFoot(ph.t1 - 1e-12);
+            QVERIFY((a - Eigen::Vector2d(ph.swingFrom, 0)).norm() < 1e-12);
+            QVERIFY((b - Eigen::Vector2d(ph.swingTo, 0)).norm() < 1e-9);
+            // Zero velocity at lift-off and touch-down.
+            QVERIFY((plan.swingFoot(ph.t0 + h) - a).norm() / h < 1e-6);
+            QVERIFY((plan.swingFoot(ph.t1 - h) - plan.swingFoot(ph.t1 - 2 * h)).norm() / h < 1e-6);
+            // The apex: lift height at the apex phase, nowhere higher.
+            const double tApex = ph.t0 + in.apexPhase * (ph.t1 - ph.t0);
+            QVERIFY(std::abs(plan.swingFoot(tApex).y() - 0.02) < 1e-12);
+            for (int i = 0; i <= 100; ++i)
+                QVERIFY(plan.swingFoot(ph.t0 + i * (ph.t1 - ph.t0) / 100).y() <= 0.02 + 1e-15);
+        }
+    }
+
+    void everyFrameCheckedByIndependentFk()
+    {
+        const Gait& g = defaultGait();
+        QVERIFY(g.quality.ok());
+        QCOMPARE(g.quality.framesNotConverged, 0);
+        QCOMPARE(g.quality.framesUnstable, 0);
+        const double tol = g.parameters.ik.tolerance;
+        const auto model = makeModel(g.robot);
+        for (const GaitFrame& f : g.frames) {
+            // Where is the stance foot? In single support the frame's support polygon is its sole.
+            const double stanceX = f.phase == GaitPhase::DoubleSupport ? std::nan("") : f.supportMin + g.robot.biped.foot.heel;
+            if (std::isnan(stanceX))
+                continue;  // checked below from the swing foot
+            const test::BipedPoints q = test::bipedFk(g.robot.biped, f.stance == Side::Left, stanceX, f.angles);
+            QVERIFY2((q.com - f.com).norm() < 1e-12, qPrintable(QString::number(f.time)));
+            QVERIFY2((q.swingFoot - f.swing).norm() < 1e-12, qPrintable(QString::number(f.time)));
+            QVERIFY2((f.com - f.comRef).norm() <= tol, qPrintable(QString::number(f.time)));
+            QVERIFY2((f.swing - f.swingRef).norm() <= tol, qPrintable(QString::number(f.time)));
+            QVERIFY(std::abs(q.swingSole) <= g.parameters.ik.angleTolerance);
+            QVERIFY(std::abs(q.torsoPitch - g.parameters.torsoPitch) <= g.parameters.ik.angleTolerance);
+            QVERIFY((f.angles.array() >= model->lowerLimits().array()).all());
+            QVERIFY((f.angles.array() <= model->upperLimits().array()).all());
+        }
+        // Double support: the stance is where the swing foot of that frame's reference says the other foot is not;
+        // both feet are on their footprints, so root the independent FK at each and compare.
+        int ds = 0;
+        for (const GaitFrame& f : g.frames) {
+            if (f.phase != GaitPhase::DoubleSupport)
+                continue;
+            ++ds;
+            const double a = f.supportMin + g.robot.biped.foot.heel, b = f.supportMax - g.robot.biped.foot.toe;
+            const double stanceX = std::abs(f.swingRef.x() - a) < 1e-12 ? b : a;
+            const test::BipedPoints q = test::bipedFk(g.robot.biped, f.stance == Side::Left, stanceX, f.angles);
+            QVERIFY2((q.com - f.com).norm() < 1e-12, qPrintable(QString::number(f.time)));
+            QVERIFY((f.com - f.comRef).norm() <= tol);
+            QVERIFY(std::abs(q.swingFoot.y()) <= tol);  // both feet on the ground
+        }
+        QVERIFY(ds > 100);
+    }
+
+    void continuityBoundHolds()
+    {
+        // Stated bound for the default gait at 100 Hz: no joint moves more than 3 degrees between frames.
+        const Gait& g = defaultGait();
+        QVERIFY2(g.quality.maxJointStep <= 3.0 * kDeg, qPrintable(QString::number(g.quality.maxJointStep / kDeg)));
+        QCOMPARE(g.quality.framesOverSpeed, 0);
+        for (size_t i = 1; i < g.frames.size(); ++i)
+            QVERIFY((g.frames[i].angles - g.frames[i - 1].angles).cwiseAbs().maxCoeff() <= g.quality.maxJointStep);
+        QVERIFY(g.quality.maxRerootJump <= 2 * g.parameters.ik.tolerance);
+    }
+
+    void stabilityMarginSigns()
+    {
+        // Constructed frames in the first double support (support polygon [-heel, toe] = [-0.035, 0.065]).
+        const Project p = defaultProject();
+        std::vector<GaitFrame> frames(3);
+        frames[0].angles = Eigen::VectorXd::Zero(6);  // standing straight: COM x = 0.00128 (hand-computed)
+        frames[1].angles = Eigen::VectorXd::Zero(6);
+        frames[1].angles[BipedModel::LeftAnkle] = 40 * kDeg;  // leaning far forward over the toes
+        frames[2].angles = Eigen::VectorXd::Zero(6);
+        frames[2].angles[BipedModel::LeftAnkle] = -40 * kDeg;  // leaning far back behind the heel
+        for (GaitFrame& f : frames) {
+            f.time = 0.1;
+            f.status = StopReason::Converged;
+        }
+        QualityReport q;
+        evaluateFrames(p.robot, p.gait, frames, q);
+        const double com0 = test::bipedFk(p.robot.biped, true, 0.0, frames[0].angles).com.x();
+        QVERIFY(std::abs(frames[0].comMargin - (com0 + 0.035)) < 1e-12);
+        QVERIFY(frames[0].stable());
+        QVERIFY(frames[1].comMargin < 0 && !frames[1].stable());
+        QVERIFY(std::abs(frames[1].comMargin - (0.065 - frames[1].com.x())) < 1e-12);
+        QVERIFY(frames[2].comMargin < 0 && !frames[2].stable());
+        QCOMPARE(q.framesUnstable, 2);
+        QVERIFY(!q.ok());
+    }
+
+    void unreachableGaitIsFlaggedNotHidden()
+    {
+        Project p = defaultProject();
+        p.gait.steps = 2;
+        p.gait.stepLength = 0.3;  // far beyond the legs' reach
+        p.gait.ik.pso.stallIterations = 40;
+        p.gait.ik.pso.restarts = 0;
+        const GaitOutcome o = generateGait(p.robot, p.gait);
+        QVERIFY(o.gait);
+        QVERIFY(o.gait->quality.framesNotConverged > 0);
+        QVERIFY(!o.gait->quality.ok());
+        int flagged = 0;
+        for (const GaitFrame& f : o.gait->frames)
+            flagged += f.status != StopReason::Converged;
+        QCOMPARE(flagged, o.gait->quality.framesNotConverged);
+        QVERIFY(o.gait->quality.maxComError > p.gait.ik.tolerance || o.gait->quality.maxSwingError > p.gait.ik.tolerance);
+    }
+
+    void deterministicWithASeed()
+    {
+        Project p = defaultProject();
+        p.gait.steps = 2;
+        const Gait a = *generateGait(p.robot, p.gait).gait, b = *generateGait(p.robot, p.gait).gait;
+        QCOMPARE(a.frames.size(), b.frames.size());
+        for (size_t i = 0; i < a.frames.size(); ++i)
+            QCOMPARE(a.frames[i].angles, b.frames[i].angles);
+        QCOMPARE(a.quality.evaluations, b.quality.evaluations);
+    }
+
+    void cancellable()
+    {
+        const Project p = defaultProject();
+        std::stop_source stop;
+        GaitControl c;
+        c.stop = stop.get_token();
+        c.progress = [&](int done, int) {
+            if (done == 10)
+                stop.request_stop();
+        };
+        const GaitOutcome o = generateGait(p.robot, p.gait, c);
+        QVERIFY(o.gait && o.gait->cancelled);
+        QCOMPARE(o.gait->frames.size(), size_t(10));
+    }
+
+    void rejectsBadParameters_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<double>("value");
+        QTest::addColumn<QString>("expected");
+        QTest::addRow("rate too high") << "rate" << 300.0 << "rate = 300: must lie in [50, 200] Hz";
+        QTest::addRow("no steps") << "steps" << 0.0 << "steps = 0: must lie in [1, 1000]";
+        QTest::addRow("NaN period") << "period" << std::nan("") << "period = nan";
+        QTest::addRow("COM above standing") << "com_height" << 0.5 << "com_height = 0.5: must be below the robot's standing COM height";
+        QTest::addRow("apex at the end") << "apex_phase" << 1.0 << "apex_phase = 1";
+    }
+    void rejectsBadParameters()
+    {
+        QFETCH(QString, field);
+        QFETCH(double, value);
+        QFETCH(QString, expected);
+        Project p = defaultProject();
+        if (field == QLatin1String("rate")) p.gait.rate = value;
+        if (field == QLatin1String("steps")) p.gait.steps = int(value);
+        if (field == QLatin1String("period")) p.gait.period = value;
+        if (field == QLatin1String("com_height")) p.gait.comHeight = value;
+        if (field == QLatin1String("apex_phase")) p.gait.apexPhase = value;
+        const GaitOutcome o = generateGait(p.robot, p.gait);
+        QVERIFY(!o.gait);
+        QVERIFY2(o.error.contains(expected), qPrintable(o.error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGait)
+#include "tst_gait.moc"

@@ -1,0 +1,195 @@
+// Gait files (CSV, JSON) and project files: real files round-tripped, bad projects rejected with
+// file, path, value and reason.
+
+#include "io/gaitfile.h"
+#include "io/projectfile.h"
+#include "io/robotfile.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <numbers>
+
+using namespace gs;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+const Gait& shortGait()
+{
+    static const Gait g = [] {
+        Project p = defaultProject();
+        p.gait.steps = 2;
+        return *generateGait(p.robot, p.gait).gait;
+    }();
+    return g;
+}
+
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
+}
+
+QByteArray defaultProjectText() { return readAll(QString::fromLatin1(kDefaultProjectResource)); }
+}  // namespace
+
+class TestGaitFile : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void jsonRoundTrip()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("walk.json"));
+        const Gait& g = shortGait();
+        QCOMPARE(saveGait(g, path), QString());
+        const GaitLoad l = loadGaitJson(path);
+        QVERIFY2(l.gait, qPrintable(l.error));
+        const Gait& b = *l.gait;
+        QCOMPARE(b.frames.size(), g.frames.size());
+        for (size_t i = 0; i < g.frames.size(); ++i) {
+            const GaitFrame &x = g.frames[i], &y = b.frames[i];
+            QCOMPARE(y.time, x.time);
+            QCOMPARE(y.phase, x.phase);
+            QCOMPARE(y.step, x.step);
+            QCOMPARE(y.stance, x.stance);
+            QVERIFY((y.angles - x.angles).cwiseAbs().maxCoeff() <= 1e-15);  // degrees in the file
+            QCOMPARE(y.com, x.com);  // bit-exact
+            QCOMPARE(y.comRef, x.comRef);
+            QCOMPARE(y.swing, x.swing);
+            QCOMPARE(y.zmp, x.zmp);
+            QCOMPARE(y.comMargin, x.comMargin);
+            QCOMPARE(y.ankleTorque, x.ankleTorque);
+            QCOMPARE(y.status, x.status);
+            QCOMPARE(y.residual, x.residual);
+            QCOMPARE(y.evaluations, x.evaluations);
+        }
+        QCOMPARE(qualityToJson(b.quality), qualityToJson(g.quality));
+        QCOMPARE(robotToJson(b.robot), robotToJson(g.robot));
+        QCOMPARE(gaitParametersToJson(b.parameters), gaitParametersToJson(g.parameters));
+        QCOMPARE(psoSettingsToJson(b.parameters.ik), psoSettingsToJson(g.parameters.ik));
+        // The file's report agrees with one recomputed from its angles alone.
+        std::vector<GaitFrame> frames = b.frames;
+        QualityReport again;
+        evaluateFrames(b.robot, b.parameters, frames, again);
+        QCOMPARE(again.framesNotConverged, b.quality.framesNotConverged);
+        QCOMPARE(again.framesUnstable, b.quality.framesUnstable);
+        QVERIFY(std::abs(again.maxComError - b.quality.maxComError) < 1e-12);
+        QVERIFY(std::abs(again.minComMargin - b.quality.minComMargin) < 1e-12);
+    }
+
+    void csvIsPlainAndComplete()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("walk.csv"));
+        const Gait& g = shortGait();
+        QCOMPARE(saveGait(g, path), QString());
+        const QList<QByteArray> lines = readAll(path).split('\n');
+        QCOMPARE(lines.size(), qsizetype(g.frames.size()) + 2);  // header, frames, final newline
+        QVERIFY(lines.last().isEmpty());
+        const QStringList header = QString::fromUtf8(lines[0]).split(u',');
+        QCOMPARE(header, gaitCsvColumns());
+        QVERIFY(header.contains(QStringLiteral("left_knee_deg")) && header.contains(QStringLiteral("com_x_m")));
+        for (size_t i = 0; i < g.frames.size(); ++i) {
+            const QStringList row = QString::fromUtf8(lines[qsizetype(i) + 1]).split(u',');
+            QCOMPARE(row.size(), header.size());
+            auto col = [&](const char* name) { return row[header.indexOf(QLatin1String(name))]; };
+            const GaitFrame& f = g.frames[i];
+            QCOMPARE(col("time_s").toDouble(), f.time);
+            QCOMPARE(col("phase"), phaseName(f.phase));
+            QCOMPARE(col("right_ankle_deg").toDouble() * kDeg, f.angles[5]);
+            QCOMPARE(col("com_x_m").toDouble(), f.com.x());  // shortest round-trip text: exact
+            QCOMPARE(col("swing_y_m").toDouble(), f.swing.y());
+            QCOMPARE(col("status"), nameOf(f.status));
+            QCOMPARE(col("stable"), QStringLiteral("1"));
+        }
+        // The report travels beside the CSV.
+        const QJsonObject report = QJsonDocument::fromJson(readAll(path + QStringLiteral(".quality.json"))).object();
+        QCOMPARE(report.value(QLatin1String("frames")).toInt(), int(g.frames.size()));
+        QCOMPARE(report.value(QLatin1String("ok")).toBool(), true);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 2);  // no temporary left behind
+    }
+
+    void unknownSuffixRefused()
+    {
+        QTemporaryDir dir;
+        const QString e = saveGait(shortGait(), dir.filePath(QStringLiteral("walk.txt")));
+        QVERIFY2(e.contains(QLatin1String("expected .csv or .json")), qPrintable(e));
+        QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
+    }
+
+    void projectRoundTrip()
+    {
+        QTemporaryDir dir;
+        Project p = defaultProject();
+        QVERIFY(p.builtinRobot);
+        p.gait.steps = 7;
+        p.gait.ik.pso.topology = Topology::Ring;
+        p.gait.torsoPitch = -5 * kDeg;
+        for (bool embedded : {false, true}) {
+            p.builtinRobot = !embedded;
+            const QString path = dir.filePath(QStringLiteral("p.json"));
+            QCOMPARE(saveProjectFile(p, path), QString());
+            const ProjectLoad l = loadProjectFile(path);
+            QVERIFY2(l.project, qPrintable(l.error));
+            QCOMPARE(projectToJson(*l.project), projectToJson(p));
+            QCOMPARE(l.project->gait.steps, 7);
+            QCOMPARE(l.project->gait.ik.pso.topology, Topology::Ring);
+        }
+    }
+
+    void rejectsBadProjects_data()
+    {
+        QTest::addColumn<QByteArray>("from");
+        QTest::addColumn<QByteArray>("to");
+        QTest::addColumn<QString>("expected");
+        QTest::addRow("no steps") << QByteArray("\"steps\": 4") << QByteArray("\"steps\": 0") << "gait.steps = 0: must lie in [1, 1000]";
+        QTest::addRow("fractional steps") << QByteArray("\"steps\": 4") << QByteArray("\"steps\": 2.5") << "gait.steps = 2.5: must be an integer";
+        QTest::addRow("rate out of range") << QByteArray("\"rate\": 100") << QByteArray("\"rate\": 500") << "gait.rate = 500: must lie in [50, 200] Hz";
+        QTest::addRow("rate a string") << QByteArray("\"rate\": 100") << QByteArray("\"rate\": \"fast\"") << "gait.rate = \"fast\": must be a number";
+        QTest::addRow("com too high") << QByteArray("\"com_height\": 0.145") << QByteArray("\"com_height\": 0.3") << "gait.com_height = 0.3: must be below";
+        QTest::addRow("unknown gait field") << QByteArray("\"rate\": 100") << QByteArray("\"rate\": 100, \"speed\": 2") << "gait.speed = 2: unknown field";
+        QTest::addRow("unknown topology") << QByteArray("\"seed\": 1") << QByteArray("\"seed\": 1, \"topology\": \"star\"") << "pso.topology = \"star\": expected one of: global, ring, vonneumann";
+        QTest::addRow("negative seed") << QByteArray("\"seed\": 1") << QByteArray("\"seed\": -3") << "pso.seed = -3: must be an integer";
+        QTest::addRow("bad c1") << QByteArray("\"seed\": 1") << QByteArray("\"seed\": 1, \"c1\": 7") << "pso.c1 = 7: must lie in [0, 4.5]";
+        QTest::addRow("robot neither") << QByteArray("\"robot\": \"default\"") << QByteArray("\"robot\": 3") << "robot = 3: must be \"default\" or a robot object";
+        QTest::addRow("embedded robot bad") << QByteArray("\"robot\": \"default\"")
+                                            << QByteArray(R"("robot": {"format":"gaitswarm-robot","version":1,"name":"a","type":"chain","links":[{"length":0,"mass":0,"joint":{"name":"j","min_deg":0,"max_deg":1}}]})")
+                                            << "robot.links[0].length = 0: must be > 0";
+        QTest::addRow("chain robot") << QByteArray("\"robot\": \"default\"")
+                                     << QByteArray(R"("robot": {"format":"gaitswarm-robot","version":1,"name":"arm","type":"chain","links":[{"length":0.2,"mass":0,"joint":{"name":"j","min_deg":0,"max_deg":1}}]})")
+                                     << "gaits need a biped";
+        QTest::addRow("wrong version") << QByteArray("\"version\": 1") << QByteArray("\"version\": 9") << "version = 9: unsupported version";
+    }
+    void rejectsBadProjects()
+    {
+        QFETCH(QByteArray, from);
+        QFETCH(QByteArray, to);
+        QFETCH(QString, expected);
+        QByteArray text = defaultProjectText();
+        QVERIFY2(text.contains(from), from.constData());
+        text.replace(from, to);
+        const ProjectLoad l = parseProject(text, QStringLiteral("walk.project.json"));
+        QVERIFY(!l.project);
+        QVERIFY2(l.error.startsWith(QLatin1String("walk.project.json: ")), qPrintable(l.error));
+        QVERIFY2(l.error.contains(expected), qPrintable(l.error));
+    }
+
+    void badGaitFileRejected()
+    {
+        QByteArray text = QJsonDocument(gaitToJson(shortGait())).toJson();
+        text.replace("\"phase\": \"double\"", "\"phase\": \"hop\"");
+        const GaitLoad l = parseGaitJson(text, QStringLiteral("walk.json"));
+        QVERIFY(!l.gait);
+        QVERIFY2(l.error.contains(QLatin1String("walk.json: frames[0].phase = \"hop\"")), qPrintable(l.error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGaitFile)
+#include "tst_gaitfile.moc"
