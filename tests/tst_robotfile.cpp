@@ -150,6 +150,10 @@ private Q_SLOTS:
                                                   << "calibration[0].joint = \"left_elbow\": no joint of that name";
         QTest::addRow("direction 2") << "\"servo_id\": 1, \"offset_deg\": 0, \"direction\": 1" << "\"servo_id\": 1, \"offset_deg\": 0, \"direction\": 2"
                                      << "calibration[0].direction = 2: must be 1 or -1";
+        QTest::addRow("servo id twice") << "\"servo_id\": 2," << "\"servo_id\": 1," << "calibration[1].servo_id = 1: already used by joint left_hip";
+        QTest::addRow("calibrated range narrower than the limits") << "\"joint\": \"left_knee\",   \"servo_id\": 2, \"offset_deg\": 0, \"direction\": 1,  \"min_deg\": -130"
+                                                                   << "\"joint\": \"left_knee\",   \"servo_id\": 2, \"offset_deg\": 0, \"direction\": 1,  \"min_deg\": -100"
+                                                                   << "calibration[1].min_deg = -100: the calibrated range [-100, 0] deg must contain the joint limits [-130, 0] deg of left_knee";
         QTest::addRow("fractional servo id") << "\"servo_id\": 2," << "\"servo_id\": 2.5," << "calibration[1].servo_id = 2.5: must be an integer";
     }
     void rejectsBadBipedAndCalibration()

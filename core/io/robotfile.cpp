@@ -116,6 +116,10 @@ void readCalibration(JsonReader& r, const QJsonObject& root, const std::vector<J
         c.servoId = r.integer(o, "servo_id", path);
         if (r.ok() && (c.servoId < 0 || c.servoId > 253))
             r.fail(JsonReader::join(path, QStringLiteral("servo_id")), o.value(QLatin1String("servo_id")), QStringLiteral("must lie in [0, 253]"));
+        for (const ServoCalibration& prev : out)
+            if (r.ok() && prev.servoId == c.servoId)
+                r.fail(JsonReader::join(path, QStringLiteral("servo_id")), o.value(QLatin1String("servo_id")),
+                       QStringLiteral("already used by joint %1").arg(prev.joint));
         c.offsetRad = r.inRange(r.number(o, "offset_deg", path), -360.0, 360.0, JsonReader::join(path, QStringLiteral("offset_deg")), QStringLiteral("degrees")) * kDeg;
         c.direction = r.integer(o, "direction", path);
         if (r.ok() && c.direction != 1 && c.direction != -1)
@@ -125,6 +129,13 @@ void readCalibration(JsonReader& r, const QJsonObject& root, const std::vector<J
                                         path, QStringLiteral("calibration"));
         c.minRad = lim.minRad;
         c.maxRad = lim.maxRad;
+        // The solver searches inside the joint limits, so they must lie inside the servo's calibrated range:
+        // then no solved angle can command the servo outside it.
+        if (r.ok() && known != joints.end() && (known->minRad < c.minRad - 1e-12 || known->maxRad > c.maxRad + 1e-12))
+            r.fail(JsonReader::join(path, QStringLiteral("min_deg")), QString::number(c.minRad * 180.0 / std::numbers::pi),
+                   QStringLiteral("the calibrated range [%1, %2] deg must contain the joint limits [%3, %4] deg of %5")
+                       .arg(c.minRad * 180.0 / std::numbers::pi).arg(c.maxRad * 180.0 / std::numbers::pi)
+                       .arg(known->minRad * 180.0 / std::numbers::pi).arg(known->maxRad * 180.0 / std::numbers::pi).arg(c.joint));
         out.push_back(c);
     }
 }
