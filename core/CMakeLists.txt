@@ -18,6 +18,7 @@ qt_add_library(gaitswarm_core STATIC
     gait/gaitframe.h
     gait/gaitgenerator.h gait/gaitgenerator.cpp
     io/jsonreader.h io/jsonreader.cpp
+    link/servomap.h link/servomap.cpp
     io/robotfile.h io/robotfile.cpp
     io/projectfile.h io/projectfile.cpp
     io/gaitfile.h io/gaitfile.cpp

@@ -3,6 +3,7 @@
 
 #include "io/robotfile.h"
 #include "kinematics/chainmodel.h"
+#include "link/servomap.h"
 
 #include <QDir>
 #include <QFile>
@@ -169,6 +170,31 @@ private Q_SLOTS:
         const RobotLoad l = parseRobot(text, QStringLiteral("biped.json"));
         QVERIFY(!l.robot);
         QVERIFY2(l.error.contains(expected), qPrintable(l.error));
+    }
+
+    void calibrationMapsAndGuardsServoCommands()
+    {
+        RobotDescription robot = defaultRobot();
+        robot.calibration[3].offsetRad = 10 * kDeg;  // right_hip: mirrored servo with a 10 degree horn offset
+        const auto model = makeModel(robot);
+        Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+        q[BipedModel::RightHip] = 30 * kDeg;
+        q[BipedModel::LeftKnee] = -45 * kDeg;
+        const ServoCommands ok = servoCommands(robot, *model, q);
+        QVERIFY2(ok.error.isEmpty(), qPrintable(ok.error));
+        QCOMPARE(ok.commands.size(), size_t(6));
+        QCOMPARE(ok.commands[1].servoId, 2);
+        QVERIFY(std::abs(ok.commands[1].servoDeg - -45.0) < 1e-12);
+        QCOMPARE(ok.commands[3].servoId, 4);
+        QVERIFY(std::abs(ok.commands[3].servoDeg - (10.0 - 30.0)) < 1e-12);  // offset + direction * angle
+        // One joint past its calibrated range: the whole command is refused.
+        q[BipedModel::LeftKnee] = 5 * kDeg;
+        const ServoCommands refused = servoCommands(robot, *model, q);
+        QVERIFY(refused.commands.empty());
+        QVERIFY2(refused.error.contains(QLatin1String("left_knee at 5.000 deg is outside its calibrated range [-130, 0] deg")),
+                 qPrintable(refused.error));
+        robot.calibration.clear();
+        QVERIFY(servoCommands(robot, *model, Eigen::VectorXd::Zero(6)).error.contains(QLatin1String("no calibration")));
     }
 
     void missingFileIsNamed()
