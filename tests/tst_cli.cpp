@@ -113,6 +113,8 @@ private Q_SLOTS:
         QTest::addRow("negative tolerance") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--tolerance"), QStringLiteral("-1")} << "pso.tolerance_m = -1";
         QTest::addRow("missing robot file") << QStringList{s, QStringLiteral("--robot"), QStringLiteral("/no/robot.json"), QStringLiteral("--target"), QStringLiteral("0.1,0.1")} << "/no/robot.json: cannot read";
         QTest::addRow("unknown command") << QStringList{QStringLiteral("fly")} << "unknown command \"fly\"";
+        QTest::addRow("unknown option") << QStringList{s, QStringLiteral("--targte"), QStringLiteral("0.1,0.1")} << "Unknown option 'targte'";
+        QTest::addRow("option without value") << QStringList{s, QStringLiteral("--target")} << "Missing value after '--target'";
     }
     void badInputExitsTwo()
     {

@@ -56,7 +56,8 @@ private Q_SLOTS:
         std::uniform_real_distribution<double> q1(-90 * kDeg, 135 * kDeg), q2(-150 * kDeg, 150 * kDeg);
         int branchChecked = 0;
         long long evaluations = 0;
-        for (int i = 0; i < 400; ++i) {
+        const int targets = 1000;
+        for (int i = 0; i < targets; ++i) {
             const Eigen::Vector2d truth(q1(rng), q2(rng));
             const Eigen::Vector2d target = test::twoLinkTip(L1, L2, truth[0], truth[1]);
             solver.setSeed(std::uint64_t(i) + 1);
@@ -79,8 +80,8 @@ private Q_SLOTS:
             }
             evaluations += r.evaluations;
         }
-        QVERIFY(branchChecked > 350);
-        qInfo("mean FK evaluations per solve: %.1f", double(evaluations) / 400);
+        QVERIFY(branchChecked > 900);
+        qInfo("mean FK evaluations per solve: %.1f", double(evaluations) / targets);
     }
 
     void unreachableGivesTrueResidual()

@@ -103,6 +103,8 @@ private Q_SLOTS:
             s.targetFitness = target;
             s.topology = Topology(topology);
             s.inertia = InertiaMode(inertia);
+            if (s.inertia == InertiaMode::Constriction)
+                s.useConstriction();
             Swarm swarm(f, s);
             const PsoResult r = swarm.run();
             if (r.reason != StopReason::Converged)

@@ -1,5 +1,7 @@
 #include "cli/clioptions.h"
 
+#include <QTextStream>
+
 #include <cmath>
 #include <numbers>
 
@@ -24,16 +26,28 @@ void addPsoOptions(QCommandLineParser& p)
         {QStringLiteral("c1"), QStringLiteral("Cognitive acceleration (default 1.49618; 2.05 with constriction)."), QStringLiteral("C")},
         {QStringLiteral("c2"), QStringLiteral("Social acceleration (default 1.49618; 2.05 with constriction)."), QStringLiteral("C")},
         {QStringLiteral("vmax"), QStringLiteral("Velocity clamp as a fraction of each joint's range (default 0.5)."), QStringLiteral("F")},
-        {QStringLiteral("topology"), QStringLiteral("Neighbourhood: global (default), ring or vonneumann."), QStringLiteral("NAME")},
+        {QStringLiteral("topology"), QStringLiteral("Neighbourhood: ring (default for IK), global or vonneumann."), QStringLiteral("NAME")},
         {QStringLiteral("neighbours"), QStringLiteral("Ring topology: neighbours on each side (default 1)."), QStringLiteral("K")},
         {QStringLiteral("bounds"), QStringLiteral("Joint-limit handling: clamp (default), reflect or reseed."), QStringLiteral("NAME")},
         {QStringLiteral("tolerance"), QStringLiteral("Converged when every target is within this distance, metres (default 1e-6)."), QStringLiteral("M")},
-        {QStringLiteral("stall"), QStringLiteral("A stall is K iterations without gain (default 200; 0 = never stop on stalls)."), QStringLiteral("K")},
-        {QStringLiteral("restarts"), QStringLiteral("On a stall, scatter the swarm anew (keeping its best) up to N times before giving up (default 2)."), QStringLiteral("N")},
+        {QStringLiteral("stall"), QStringLiteral("A stall is K iterations without gain (default 50; 0 = never stop on stalls)."), QStringLiteral("K")},
+        {QStringLiteral("restarts"), QStringLiteral("On a stall, scatter the swarm anew (keeping its best) up to N times before giving up (default 4)."), QStringLiteral("N")},
         {QStringLiteral("time-budget"), QStringLiteral("Stop after this wall time, milliseconds (default: none)."), QStringLiteral("MS")},
         {QStringLiteral("no-refine"), QStringLiteral("Pure PSO: no damped-least-squares refinement of the swarm's best.")},
         {QStringLiteral("seed"), QStringLiteral("Random seed (default 1); the same seed gives the same result."), QStringLiteral("N")},
     });
+}
+
+bool parseArguments(QCommandLineParser& p, const QStringList& arguments)
+{
+    const QCommandLineOption help = p.addHelpOption();
+    if (!p.parse(arguments))
+        throw BadInput{p.errorText()};
+    if (p.isSet(help)) {
+        QTextStream(stdout) << p.helpText();
+        return false;
+    }
+    return true;
 }
 
 double parseNumber(const QString& option, const QString& text)
@@ -88,8 +102,10 @@ IkSettings ikSettingsFrom(const QCommandLineParser& p, IkSettings s)
         s.pso.maxIterations = int(parseInteger(QStringLiteral("iterations"), val("iterations"), 0, 100000000));
     if (has("inertia")) {
         const QString v = val("inertia");
-        if (auto m = inertiaModeFromString(v); m && *m != InertiaMode::Constant) {
-            s.pso.inertia = *m;
+        if (auto m = inertiaModeFromString(v); m == InertiaMode::Constriction) {
+            s.pso.useConstriction();  // c1 = c2 = 2.05 unless --c1/--c2 say otherwise, below
+        } else if (m == InertiaMode::Linear) {
+            s.pso.inertia = InertiaMode::Linear;
         } else {
             s.pso.inertia = InertiaMode::Constant;
             s.pso.w = parseNumber(QStringLiteral("inertia"), v);

@@ -28,6 +28,10 @@ RobotDescription robotFrom(const QCommandLineParser& p);
 /// IK settings from the PSO options over `base`.
 IkSettings ikSettingsFrom(const QCommandLineParser& p, IkSettings base = {});
 
+/// Parses like QCommandLineParser::process(), but a bad option is BadInput (exit code 2, not Qt's 1);
+/// --help prints the help and returns false (the command then exits 0).
+bool parseArguments(QCommandLineParser& p, const QStringList& arguments);
+
 double parseNumber(const QString& option, const QString& text);
 long long parseInteger(const QString& option, const QString& text, long long min, long long max);
 Eigen::Vector2d parsePoint(const QString& option, const QString& text);

@@ -110,7 +110,6 @@ int runGait(const QStringList& arguments)
         "Writes FILE.csv (plus FILE.csv.quality.json) or FILE.json and prints the quality report.\n"
         "Exit codes: 0 every frame converged and stable, 1 otherwise (the file is still written and flagged), "
         "2 bad input."));
-    p.addHelpOption();
     p.addPositionalArgument(QStringLiteral("gait"), QStringLiteral("The command."));
     addRobotOptions(p);
     addGaitOptions(p);
@@ -119,7 +118,8 @@ int runGait(const QStringList& arguments)
         {QStringLiteral("out"), QStringLiteral("Output file: .csv or .json (required)."), QStringLiteral("FILE")},
         {QStringLiteral("json"), QStringLiteral("Print the quality report as one JSON object.")},
     });
-    p.process(arguments);
+    if (!parseArguments(p, arguments))
+        return ExitConverged;
     if (!p.isSet(QStringLiteral("out")))
         throw BadInput{QStringLiteral("--out FILE.csv|FILE.json is required")};
     const QString out = p.value(QStringLiteral("out"));
@@ -148,12 +148,12 @@ int runDemo(const QStringList& arguments)
     p.setApplicationDescription(QStringLiteral(
         "The built-in project's walk on the default robot, printed every 0.1 s, then its quality report "
         "(nothing is written; use `gait --out` for files)."));
-    p.addHelpOption();
     p.addPositionalArgument(QStringLiteral("demo"), QStringLiteral("The command."));
     addRobotOptions(p);
     addGaitOptions(p);
     addPsoOptions(p);
-    p.process(arguments);
+    if (!parseArguments(p, arguments))
+        return ExitConverged;
     const Gait g = generate(projectFrom(p));
     QTextStream o(stdout);
     o << "GaitSwarm demo: IK-PSO walk of " << g.robot.name << "\n";

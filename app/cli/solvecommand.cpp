@@ -42,7 +42,6 @@ int runSolve(const QStringList& arguments)
         "Solve inverse kinematics with IK-PSO: move a named point of the robot (and/or its centre of mass) to a "
         "target, inside the joint limits.\nExit codes: 0 converged, 1 not converged (the best effort is still "
         "printed), 2 bad input."));
-    p.addHelpOption();
     p.addPositionalArgument(QStringLiteral("solve"), QStringLiteral("The command."));
     addRobotOptions(p);
     p.addOptions({
@@ -56,7 +55,8 @@ int runSolve(const QStringList& arguments)
         {QStringLiteral("json"), QStringLiteral("Print one JSON object instead of text.")},
     });
     addPsoOptions(p);
-    p.process(arguments);  // --help and unknown options exit here
+    if (!parseArguments(p, arguments))
+        return ExitConverged;
     if (!p.positionalArguments().isEmpty() && p.positionalArguments().size() > 1)
         throw BadInput{QStringLiteral("unexpected argument: %1").arg(p.positionalArguments().at(1))};
 

@@ -24,7 +24,8 @@ struct GaitFrame {
     double zmpMargin = 0.0;   ///< the same for the achieved ZMP
     double ankleTorque = 0.0; ///< N m about the stance ankle, eq. 6 (CCW positive)
     StopReason status = StopReason::InvalidInput;
-    double residual = 0.0;  ///< m, the IK's largest point error
+    double residual = 0.0;       ///< m, the IK's largest point error (COM, swing foot)
+    double angleResidual = 0.0;  ///< rad, the IK's largest angle error (torso pitch, swing sole)
     int iterations = 0;
     long long evaluations = 0;
     bool stable() const { return comMargin >= 0.0; }

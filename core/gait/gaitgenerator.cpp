@@ -137,10 +137,6 @@ GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& pa
 {
     const auto t0 = std::chrono::steady_clock::now();
     GaitOutcome out;
-    if (robot.type != RobotType::Biped) {
-        out.error = QStringLiteral("robot \"%1\" is a chain: gaits need a biped").arg(robot.name);
-        return out;
-    }
     if (QString e = params.validateFor(robot); !e.isEmpty()) {
         out.error = e;
         return out;
@@ -189,7 +185,8 @@ GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& pa
         f.time = t;
         f.angles = r.angles;
         f.status = r.status;
-        f.residual = std::max(r.residual, 0.0);
+        f.residual = r.residual;
+        f.angleResidual = r.angleResidual;
         f.iterations = r.iterations;
         f.evaluations = r.evaluations;
         gait.frames.push_back(f);

@@ -33,8 +33,9 @@ struct GaitOutcome {
 
 GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& parameters, const GaitControl& control = {});
 
-/// Recomputes the report (and every derived frame value) from the frames' angles alone, by forward kinematics.
-/// The generator uses it; tests and importers can too.
+/// Recomputes every derived frame value (achieved points, references, ZMP, margins, torque) from the frames'
+/// times and angles by forward kinematics, and the report from them and the frames' stored solver status and
+/// evaluation counts (its time_ms is left at 0). The generator uses it; tests and importers can too.
 void evaluateFrames(const RobotDescription& robot, const GaitParameters& parameters, std::vector<GaitFrame>& frames,
                     QualityReport& report);
 

@@ -14,9 +14,9 @@ QString range(const char* field, double v, double lo, double hi, const char* uni
 {
     if (std::isfinite(v) && v >= lo && v <= hi)
         return QString();
-    return QStringLiteral("%1 = %2: must lie in [%3, %4] %5")
+    return QStringLiteral("%1 = %2: must lie in [%3, %4]%5")
         .arg(QLatin1String(field), QString::number(v, 'g', QLocale::FloatingPointShortest))
-        .arg(lo).arg(hi).arg(QLatin1String(unit));
+        .arg(lo).arg(hi).arg(*unit ? QStringLiteral(" ") + QLatin1String(unit) : QString());
 }
 QString positive(const char* field, double v)
 {
@@ -60,12 +60,12 @@ QString GaitParameters::validateFor(const RobotDescription& robot) const
     if (QString e = validate(); !e.isEmpty())
         return e;
     if (robot.type != RobotType::Biped)
-        return QStringLiteral("robot \"%1\" is a chain: gaits need a biped").arg(robot.name);
+        return QStringLiteral("robot.type = \"chain\": gaits need a biped (robot \"%1\")").arg(robot.name);
     const auto standing = makeModel(robot)->pose(Eigen::VectorXd::Zero(BipedModel::kDof)).com().y();
     if (comHeight >= standing)
         return QStringLiteral("com_height = %1: must be below the robot's standing COM height (%2 m), the most "
                               "the legs can reach")
-            .arg(comHeight).arg(standing, 0, 'f', 4);
+            .arg(QString::number(comHeight, 'g', QLocale::FloatingPointShortest)).arg(standing, 0, 'f', 4);
     return QString();
 }
 

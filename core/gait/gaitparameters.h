@@ -5,6 +5,8 @@
 
 #include <QString>
 
+#include <numbers>
+
 namespace gs {
 
 struct RobotDescription;
@@ -30,7 +32,7 @@ struct GaitParameters {
     double rate = 100.0;              ///< frames per second (50..200)
     double torsoPitch = 0.0;          ///< rad (0 upright, positive leaning back)
     double gravity = 9.81;            ///< m/s^2
-    double maxJointSpeed = 6.2832;    ///< rad/s: frames above it are reported as jumps (default 360 deg/s)
+    double maxJointSpeed = 2.0 * std::numbers::pi;  ///< rad/s: frames above it are reported as jumps (360 deg/s)
     GaitWeights weights;
     IkSettings ik;                    ///< per-frame IK-PSO (PSO settings, seed, tolerance)
 

@@ -65,7 +65,23 @@ QString IkProblem::setGoal(const IkGoal& goal)
     }
     m_goal = goal;
     m_residualSize = int(2 * m_pointRows.size() + m_angleRows.size());
+    updateSatisfiableBound();
     return QString();
+}
+
+void IkProblem::updateSatisfiableBound()
+{
+    double bound = 0.0;
+    for (const PointTarget& p : m_goal.points)
+        bound += p.weight * m_tol * m_tol;
+    for (const AngleTarget& a : m_goal.angles)
+        bound += a.weight * m_angleTol * m_angleTol;
+    m_satisfiableBelow = bound * (1.0 + 1e-9);
+}
+
+bool IkProblem::periodic(int joint) const
+{
+    return std::abs((m_ub[joint] - m_lb[joint]) - kTwoPi) < 1e-9;
 }
 
 BatchWorkspace& IkProblem::workspaceFor(Eigen::Index cols)
@@ -153,8 +169,22 @@ std::pair<double, double> IkProblem::residuals(const Eigen::Ref<const Eigen::Vec
     return {dist, ang};
 }
 
-bool IkProblem::satisfied(const Eigen::Ref<const Eigen::VectorXd>& x, double /*f*/)
+std::pair<double, double> IkProblem::residualsFromVector(const Eigen::Ref<const Eigen::VectorXd>& r) const
 {
+    double dist = 0.0, ang = 0.0;
+    int k = 0;
+    for (size_t i = 0; i < m_pointRows.size(); ++i, k += 2)
+        dist = std::max(dist, std::hypot(r[k], r[k + 1]) / std::sqrt(m_goal.points[i].weight));
+    for (size_t i = 0; i < m_angleRows.size(); ++i, ++k)
+        ang = std::max(ang, std::abs(r[k]) / std::sqrt(m_goal.angles[i].weight));
+    return {dist, ang};
+}
+
+bool IkProblem::satisfied(const Eigen::Ref<const Eigen::VectorXd>& x, double f)
+{
+    // Without a pull, fitness above what every target at its tolerance would cost cannot be within them.
+    if (!hasPull() && f > m_satisfiableBelow)
+        return false;
     const auto [d, a] = residuals(x);
     return withinTolerance(d, a);
 }

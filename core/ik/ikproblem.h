@@ -17,13 +17,20 @@ public:
 
     /// Sets the goal; empty when it is valid, otherwise a message naming what is wrong.
     QString setGoal(const IkGoal& goal);
-    void setTolerances(double metres, double radians) { m_tol = metres; m_angleTol = radians; }
+    void setTolerances(double metres, double radians)
+    {
+        m_tol = metres;
+        m_angleTol = radians;
+        updateSatisfiableBound();
+    }
 
     const KinematicModel& model() const { return *m_model; }
     int dimension() const override { return m_model->dof(); }
     const Eigen::VectorXd& lowerBounds() const override { return m_lb; }
     const Eigen::VectorXd& upperBounds() const override { return m_ub; }
     void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions, Eigen::Ref<Eigen::VectorXd> fitness) override;
+    /// A joint whose limits span a full turn (360 degrees) is continuous: it wraps around.
+    bool periodic(int joint) const override;
     bool satisfied(const Eigen::Ref<const Eigen::VectorXd>& x, double f) override;
 
     /// Number of residual components: 2 per point goal, 1 per angle goal.
@@ -40,6 +47,9 @@ public:
 
     /// Largest point distance (m) and largest angle error (rad) of one pose.
     std::pair<double, double> residuals(const Eigen::Ref<const Eigen::VectorXd>& x);
+    /// Largest point distance and angle error from a residual vector of residualsOf() (no evaluation).
+    std::pair<double, double> residualsFromVector(const Eigen::Ref<const Eigen::VectorXd>& r) const;
+    bool hasPull() const { return m_goal.referenceWeight > 0.0; }
     /// Whether residuals() are within the tolerances.
     bool withinTolerance(double pointResidual, double angleResidual) const
     {
@@ -56,6 +66,7 @@ public:
 
 private:
     BatchWorkspace& workspaceFor(Eigen::Index cols);
+    void updateSatisfiableBound();
     const BatchWorkspace& lastWorkspace() const { return *m_last; }
 
     std::shared_ptr<const KinematicModel> m_model;
@@ -69,6 +80,7 @@ private:
     double m_weightSum = 0.0;
     double m_tol = 1e-6, m_angleTol = 1e-4;
     long long m_evalCount = 0;
+    double m_satisfiableBelow = 0.0;
 };
 
 }  // namespace gs

@@ -15,11 +15,14 @@ struct IkSettings {
     int refineEvery = 5;         ///< at most one refinement per this many iterations
     int refineMaxIterations = 40;
 
+    /// IK defaults over the generic PSO ones, chosen by measurement (BENCHMARKS.md): a ring neighbourhood keeps the
+    /// swarm from collapsing into a joint-limit corner, and short stalls with restarts give it fresh basins.
     static PsoSettings defaultPso()
     {
         PsoSettings s;
-        s.stallIterations = 200;
-        s.restarts = 2;
+        s.topology = Topology::Ring;
+        s.stallIterations = 50;
+        s.restarts = 4;
         return s;
     }
     /// Empty when valid, otherwise a message naming the setting, its value and the reason.

@@ -1,5 +1,7 @@
 #include "ik/iksolver.h"
 
+#include <QLocale>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -11,7 +13,8 @@ QString IkSettings::validate() const
     if (QString e = pso.validate(); !e.isEmpty())
         return e;
     auto bad = [](const char* field, double v, const char* why) {
-        return QStringLiteral("pso.%1 = %2: %3").arg(QLatin1String(field)).arg(v).arg(QLatin1String(why));
+        return QStringLiteral("pso.%1 = %2: %3")
+            .arg(QLatin1String(field), QString::number(v, 'g', QLocale::FloatingPointShortest), QLatin1String(why));
     };
     if (!std::isfinite(tolerance) || tolerance <= 0.0)
         return bad("tolerance_m", tolerance, "must be > 0 (metres)");
@@ -32,6 +35,7 @@ public:
     explicit Hook(IkSolver& s) : m_s(s) {}
     int refinements = 0;
     bool solved = false;  ///< a refinement met the tolerances: m_s.m_x holds that pose
+    double solvedFitness = 0.0;
 
     bool afterIteration(Swarm& swarm) override
     {
@@ -41,7 +45,8 @@ public:
             return false;
         // Judged on the targets alone: a reference pull must not keep a nearly exact pose from refinement.
         const double threshold = m_s.m_settings.refineBelow * m_s.m_settings.refineBelow * m_s.m_problem.weightSum();
-        if (m_s.m_problem.targetCost(swarm.bestPosition()) > threshold)
+        const double cost = m_s.m_problem.hasPull() ? m_s.m_problem.targetCost(swarm.bestPosition()) : swarm.bestFitness();
+        if (cost > threshold)
             return false;
         return refineBest(swarm);
     }
@@ -58,12 +63,12 @@ private:
         m_lastIteration = swarm.iteration();
         ++refinements;
         m_s.m_x = swarm.bestPosition();
-        m_s.m_refiner->refine(m_s.m_x, m_s.m_settings.refineMaxIterations);
-        const auto [dist, ang] = m_s.m_problem.residuals(m_s.m_x);
-        solved = m_s.m_problem.withinTolerance(dist, ang);
+        const Refiner::Outcome o = m_s.m_refiner->refine(m_s.m_x, m_s.m_settings.refineMaxIterations);
+        solved = m_s.m_problem.withinTolerance(o.residual, o.angleResidual);
         // With a reference pull the exact pose may score worse than the swarm's compromise; it is the answer
         // all the same (targets first), and the swarm keeps searching from its own best otherwise.
-        swarm.offerBest(m_s.m_x, m_s.m_problem.fitnessOf(m_s.m_x), 0);
+        solvedFitness = m_s.m_problem.hasPull() ? m_s.m_problem.fitnessOf(m_s.m_x) : o.fitness;
+        swarm.offerBest(m_s.m_x, solvedFitness, 0);
         return solved;
     }
     IkSolver& m_s;
@@ -85,10 +90,8 @@ IkSolver::IkSolver(std::shared_ptr<const KinematicModel> model, const IkSettings
 
 void IkSolver::setSeed(std::uint64_t seed)
 {
-    if (seed == m_settings.pso.seed)
-        return;
     m_settings.pso.seed = seed;
-    m_swarm = std::make_unique<Swarm>(m_problem, m_settings.pso);
+    m_swarm->setSeed(seed);
 }
 
 IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Eigen::VectorXd* warmStart)
@@ -120,7 +123,7 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
     const PsoResult pr = m_swarm->run(control, &hook, warmStart);
 
     r.angles = hook.solved ? m_x : pr.best;
-    r.fitness = hook.solved ? m_problem.fitnessOf(m_x) : pr.bestFitness;
+    r.fitness = hook.solved ? hook.solvedFitness : pr.bestFitness;
     r.iterations = pr.iterations;
     r.refinements = hook.refinements;
     r.history = pr.history;

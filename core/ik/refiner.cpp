@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace gs {
 
@@ -65,7 +66,7 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
     bool done = false;
     for (int it = 0; it < maxIterations && !done; ++it) {
         out.iterations = it + 1;
-        const auto [dist, ang] = m_problem.residuals(x);
+        const auto [dist, ang] = m_problem.residualsFromVector(m_r);
         if (m_problem.withinTolerance(dist, ang))
             break;
         jacobian(x);
@@ -78,6 +79,8 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
             Eigen::VectorXd& g = m_gMasked;
             g = -m_g;
             for (int j = 0; j < m_n; ++j) {
+                if (m_problem.periodic(j))
+                    continue;  // a full-circle joint has no limit to hold it
                 const bool atLow = x[j] <= lb[j] && m_g[j] > 0.0;
                 const bool atHigh = x[j] >= ub[j] && m_g[j] < 0.0;
                 if (atLow || atHigh) {  // hold this joint on its limit
@@ -89,7 +92,13 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
             }
             m_ldlt.compute(m_A);
             m_dx = m_ldlt.solve(g);
-            m_xTrial = (x + m_dx).cwiseMax(lb).cwiseMin(ub);
+            m_xTrial = x + m_dx;
+            for (int j = 0; j < m_n; ++j) {
+                if (m_problem.periodic(j))
+                    m_xTrial[j] = lb[j] + std::fmod(std::fmod(m_xTrial[j] - lb[j], ub[j] - lb[j]) + (ub[j] - lb[j]), ub[j] - lb[j]);
+                else
+                    m_xTrial[j] = std::clamp(m_xTrial[j], lb[j], ub[j]);
+            }
             const double trial = costAt(m_xTrial, m_rTrial);
             if (trial < cost) {
                 const double gain = cost - trial;
@@ -107,6 +116,7 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
             break;
     }
     out.fitness = cost;
+    std::tie(out.residual, out.angleResidual) = m_problem.residualsFromVector(m_r);
     return out;
 }
 

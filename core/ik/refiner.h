@@ -16,7 +16,9 @@ public:
     explicit Refiner(IkProblem& problem);  ///< allocates every buffer for the problem's current goal size
 
     struct Outcome {
-        double fitness = 0.0;
+        double fitness = 0.0;   ///< the targets' cost |r|^2
+        double residual = 0.0;  ///< m, largest point distance
+        double angleResidual = 0.0;  ///< rad, largest angle error
         int iterations = 0;
     };
     /// Improves `x` in place (its target residuals never worse than they came in), within the bounds.

@@ -51,7 +51,8 @@ QStringList gaitCsvColumns()
       << QStringLiteral("swing_ref_x_m") << QStringLiteral("swing_ref_y_m") << QStringLiteral("swing_x_m") << QStringLiteral("swing_y_m")
       << QStringLiteral("zmp_ref_x_m") << QStringLiteral("zmp_x_m") << QStringLiteral("support_min_x_m") << QStringLiteral("support_max_x_m")
       << QStringLiteral("com_margin_m") << QStringLiteral("zmp_margin_m") << QStringLiteral("ankle_torque_nm")
-      << QStringLiteral("status") << QStringLiteral("residual_m") << QStringLiteral("iterations") << QStringLiteral("evaluations")
+      << QStringLiteral("status") << QStringLiteral("residual_m") << QStringLiteral("angle_residual_deg")
+      << QStringLiteral("iterations") << QStringLiteral("evaluations")
       << QStringLiteral("stable");
     return c;
 }
@@ -66,7 +67,8 @@ QByteArray gaitToCsv(const Gait& gait)
         row << num(f.comRef.x()) << num(f.comRef.y()) << num(f.com.x()) << num(f.com.y()) << num(f.swingRef.x())
             << num(f.swingRef.y()) << num(f.swing.x()) << num(f.swing.y()) << num(f.zmpRef) << num(f.zmp)
             << num(f.supportMin) << num(f.supportMax) << num(f.comMargin) << num(f.zmpMargin) << num(f.ankleTorque)
-            << nameOf(f.status) << num(f.residual) << QString::number(f.iterations) << QString::number(f.evaluations)
+            << nameOf(f.status) << num(f.residual) << num(f.angleResidual / kDeg) << QString::number(f.iterations)
+            << QString::number(f.evaluations)
             << QString::number(int(f.stable()));
         out += row.join(u',') + u'\n';
     }
@@ -116,6 +118,7 @@ QJsonObject gaitToJson(const Gait& gait)
                                   {QStringLiteral("ankle_torque_nm"), f.ankleTorque},
                                   {QStringLiteral("status"), nameOf(f.status)},
                                   {QStringLiteral("residual_m"), f.residual},
+                                  {QStringLiteral("angle_residual_deg"), f.angleResidual / kDeg},
                                   {QStringLiteral("iterations"), f.iterations},
                                   {QStringLiteral("evaluations"), double(f.evaluations)}});
     }
@@ -140,13 +143,27 @@ QString saveGait(const Gait& gait, const QString& path)
         return writeAtomically(path, QJsonDocument(gaitToJson(gait)).toJson(QJsonDocument::Indented));
     if (suffix != QLatin1String("csv"))
         return QStringLiteral("%1: unknown gait file type \"%2\" (expected .csv or .json)").arg(path, suffix);
-    if (QString e = writeAtomically(path, gaitToCsv(gait)); !e.isEmpty())
-        return e;
     QJsonObject report = qualityToJson(gait.quality);
     report.insert(QStringLiteral("format"), QStringLiteral("gaitswarm-gait-quality"));
     report.insert(QStringLiteral("version"), kGaitFormatVersion);
     report.insert(QStringLiteral("gait_file"), QFileInfo(path).fileName());
-    return writeAtomically(path + QStringLiteral(".quality.json"), QJsonDocument(report).toJson(QJsonDocument::Indented));
+    report.insert(QStringLiteral("cancelled"), gait.cancelled);
+    report.insert(QStringLiteral("robot"), gait.robot.name);
+    report.insert(QStringLiteral("seed"), double(gait.parameters.ik.pso.seed));
+    // Both files are opened (and so checked writable) before either replaces what was there.
+    const QString sidecarPath = path + QStringLiteral(".quality.json");
+    QSaveFile csv(path), sidecar(sidecarPath);
+    if (!csv.open(QIODevice::WriteOnly))
+        return QStringLiteral("%1: cannot write: %2").arg(path, csv.errorString());
+    if (!sidecar.open(QIODevice::WriteOnly))
+        return QStringLiteral("%1: cannot write: %2").arg(sidecarPath, sidecar.errorString());
+    csv.write(gaitToCsv(gait));
+    sidecar.write(QJsonDocument(report).toJson(QJsonDocument::Indented));
+    if (!csv.commit())
+        return QStringLiteral("%1: cannot write: %2").arg(path, csv.errorString());
+    if (!sidecar.commit())
+        return QStringLiteral("%1: cannot write: %2").arg(sidecarPath, sidecar.errorString());
+    return QString();
 }
 
 GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
@@ -172,11 +189,22 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     g.robot = *robot.robot;
     if (QString e = readGaitParameters(*root, fileLabel, g.parameters); !e.isEmpty())
         return {std::nullopt, e};
+    if (const QString e = g.parameters.validateFor(g.robot); !e.isEmpty())
+        return {std::nullopt, QStringLiteral("%1: %2").arg(fileLabel, e)};
+    if (root->contains(QLatin1String("cancelled")) && !root->value(QLatin1String("cancelled")).isBool())
+        r.fail(QStringLiteral("cancelled"), root->value(QLatin1String("cancelled")), QStringLiteral("must be true or false"));
     g.cancelled = root->value(QLatin1String("cancelled")).toBool();
     const QJsonArray frames = r.array(*root, "frames", QString());
     for (qsizetype i = 0; r.ok() && i < frames.size(); ++i) {
         const QString path = JsonReader::index(QStringLiteral("frames"), i);
+        if (!frames[i].isObject()) {
+            r.fail(path, frames[i], QStringLiteral("must be an object"));
+            break;
+        }
         const QJsonObject o = frames[i].toObject();
+        r.onlyKeys(o, path, {"time_s", "phase", "step", "stance", "angles_deg", "com_ref", "com", "swing_ref", "swing",
+                             "zmp_ref_x", "zmp_x", "support_x", "com_margin_m", "zmp_margin_m", "ankle_torque_nm",
+                             "status", "residual_m", "angle_residual_deg", "iterations", "evaluations"});
         GaitFrame f;
         f.time = r.number(o, "time_s", path);
         const auto phase = phaseFromName(r.string(o, "phase", path));
@@ -199,7 +227,9 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
             const QJsonArray a = r.array(o, key, path);
             if (r.ok() && a.size() != 2)
                 r.fail(JsonReader::join(path, QString::fromLatin1(key)), QJsonValue(a), QStringLiteral("must be [x, y]"));
-            return r.ok() ? Eigen::Vector2d(r.numberAt(a[0], path), r.numberAt(a[1], path)) : Eigen::Vector2d::Zero();
+            const QString p = JsonReader::join(path, QString::fromLatin1(key));
+            return r.ok() ? Eigen::Vector2d(r.numberAt(a[0], JsonReader::index(p, 0)), r.numberAt(a[1], JsonReader::index(p, 1)))
+                          : Eigen::Vector2d::Zero();
         };
         f.comRef = vec("com_ref");
         f.com = vec("com");
@@ -218,8 +248,11 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
             r.fail(JsonReader::join(path, QStringLiteral("status")), o.value(QLatin1String("status")), QStringLiteral("unknown status"));
         f.status = status.value_or(StopReason::InvalidInput);
         f.residual = r.number(o, "residual_m", path);
+        f.angleResidual = r.number(o, "angle_residual_deg", path) * kDeg;
         f.iterations = r.integer(o, "iterations", path);
-        f.evaluations = r.number(o, "evaluations", path);
+        f.evaluations = r.integer(o, "evaluations", path);
+        if (r.ok() && (f.iterations < 0 || f.evaluations < 0))
+            r.fail(JsonReader::join(path, QStringLiteral("evaluations")), o.value(QLatin1String("evaluations")), QStringLiteral("must be >= 0"));
         g.frames.push_back(f);
     }
     if (!r.ok())
@@ -227,6 +260,9 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     // The stored report, as written (evaluateFrames() recomputes one from the angles, for a check).
     const QJsonObject q = r.object(*root, "quality", QString());
     const QString qp = QStringLiteral("quality");
+    r.onlyKeys(q, qp, {"ok", "frames", "frames_not_converged", "frames_unstable", "frames_zmp_outside", "frames_over_speed",
+                       "max_com_error_m", "max_swing_error_m", "min_com_margin_m", "min_zmp_margin_m",
+                       "max_joint_step_deg", "max_joint_speed_deg_s", "max_reroot_jump_m", "evaluations", "time_ms"});
     QualityReport& rep = g.quality;
     rep.frames = r.integer(q, "frames", qp);
     rep.framesNotConverged = r.integer(q, "frames_not_converged", qp);

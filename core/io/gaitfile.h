@@ -1,7 +1,7 @@
 #pragma once
 // Gait files (schema: docs/gait-file.md).
 // CSV: a header row and one row per frame, angles in degrees, positions in metres: readable as-is by a
-//   spreadsheet, pandas or PlotJuggler. Its quality report goes beside it, in FILE.quality.json.
+//   spreadsheet, pandas or PlotJuggler. Its quality report goes beside it, in FILE.csv.quality.json.
 // JSON: "format": "gaitswarm-gait", "version": 1, with the robot, the parameters, the quality report and the
 //   frames; it reads back exactly: every value as stored (angles to the last bit a degree conversion keeps).
 // Writes are atomic (QSaveFile).

@@ -85,6 +85,8 @@ QString readGaitParameters(const QJsonObject& root, const QString& fileLabel, Ga
         optInt(r, o, "particles", ps, s.particles);
         optInt(r, o, "max_iterations", ps, s.maxIterations);
         optEnum(r, o, "inertia", ps, s.inertia, &inertiaModeFromString, "constant, linear, constriction");
+        if (s.inertia == InertiaMode::Constriction)
+            s.useConstriction();  // c1 = c2 = 2.05 unless given below
         opt(r, o, "w", ps, s.w);
         opt(r, o, "inertia_start", ps, s.wStart);
         opt(r, o, "inertia_end", ps, s.wEnd);
@@ -102,7 +104,8 @@ QString readGaitParameters(const QJsonObject& root, const QString& fileLabel, Ga
             const double seed = r.number(o, "seed", ps);
             if (r.ok() && (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0))
                 r.fail(QStringLiteral("pso.seed"), o.value(QLatin1String("seed")), QStringLiteral("must be an integer in [0, 2^53]"));
-            s.seed = std::uint64_t(seed);
+            if (r.ok())
+                s.seed = std::uint64_t(seed);
         }
         opt(r, o, "warm_fraction", ps, s.warmFraction);
         opt(r, o, "warm_spread", ps, s.warmSpread);
@@ -189,6 +192,11 @@ ProjectLoad parseProject(const QByteArray& json, const QString& fileLabel)
     if (!r.ok())
         return {std::nullopt, r.error()};
     Project p;
+    if (root->contains(QLatin1String("name"))) {
+        p.name = r.string(*root, "name", QString());
+        if (!r.ok())
+            return {std::nullopt, r.error()};
+    }
     const QJsonValue robot = root->value(QLatin1String("robot"));
     if (robot.isString() && robot.toString() == QLatin1String("default")) {
         p.robot = defaultRobot();
@@ -205,7 +213,7 @@ ProjectLoad parseProject(const QByteArray& json, const QString& fileLabel)
     if (const QString e = readGaitParameters(*root, fileLabel, p.gait); !e.isEmpty())
         return {std::nullopt, e};
     if (const QString e = p.gait.validateFor(p.robot); !e.isEmpty())
-        return {std::nullopt, QStringLiteral("%1: gait.%2").arg(fileLabel, e)};
+        return {std::nullopt, QStringLiteral("%1: %2%3").arg(fileLabel, e.startsWith(QLatin1String("robot.")) ? QString() : QStringLiteral("gait."), e)};
     return {p, QString()};
 }
 
@@ -228,6 +236,7 @@ QJsonObject projectToJson(const Project& p)
 {
     return {{QStringLiteral("format"), QStringLiteral("gaitswarm-project")},
             {QStringLiteral("version"), kProjectFormatVersion},
+            {QStringLiteral("name"), p.name},
             {QStringLiteral("robot"), p.builtinRobot ? QJsonValue(QStringLiteral("default")) : QJsonValue(robotToJson(p.robot))},
             {QStringLiteral("gait"), gaitParametersToJson(p.gait)},
             {QStringLiteral("pso"), psoSettingsToJson(p.gait.ik)}};

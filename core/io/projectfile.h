@@ -17,6 +17,7 @@ inline constexpr int kProjectFormatVersion = 1;
 inline const char* const kDefaultProjectResource = ":/gaitswarm/projects/default-project.json";
 
 struct Project {
+    QString name;
     RobotDescription robot;
     bool builtinRobot = false;  ///< "robot": "default" in the file
     GaitParameters gait;

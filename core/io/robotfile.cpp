@@ -131,8 +131,11 @@ void readCalibration(JsonReader& r, const QJsonObject& root, const std::vector<J
         c.maxRad = lim.maxRad;
         // The solver searches inside the joint limits, so they must lie inside the servo's calibrated range:
         // then no solved angle can command the servo outside it.
-        if (r.ok() && known != joints.end() && (known->minRad < c.minRad - 1e-12 || known->maxRad > c.maxRad + 1e-12))
-            r.fail(JsonReader::join(path, QStringLiteral("min_deg")), QString::number(c.minRad * 180.0 / std::numbers::pi),
+        const bool lowShort = known != joints.end() && known->minRad < c.minRad - 1e-12;
+        const bool highShort = known != joints.end() && known->maxRad > c.maxRad + 1e-12;
+        if (r.ok() && (lowShort || highShort))
+            r.fail(JsonReader::join(path, lowShort ? QStringLiteral("min_deg") : QStringLiteral("max_deg")),
+                   o.value(QLatin1String(lowShort ? "min_deg" : "max_deg")),
                    QStringLiteral("the calibrated range [%1, %2] deg must contain the joint limits [%3, %4] deg of %5")
                        .arg(c.minRad * 180.0 / std::numbers::pi).arg(c.maxRad * 180.0 / std::numbers::pi)
                        .arg(known->minRad * 180.0 / std::numbers::pi).arg(known->maxRad * 180.0 / std::numbers::pi).arg(c.joint));

@@ -67,9 +67,8 @@ void BipedModel::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorks
     A.row(SwThighSeg) = A.row(StThighSeg) - hS + hW;            // hip -> knee
     A.row(SwShankSeg) = A.row(SwThighSeg) + kW;                 // knee -> ankle
     A.row(SwFootSeg) = A.row(SwShankSeg) + kHalfPi + aW;        // heel -> toe along the sole
-    const auto segs = Eigen::seqN(0, 6);
-    ws.cosA(segs, Eigen::all) = A(segs, Eigen::all).cos();
-    ws.sinA(segs, Eigen::all) = A(segs, Eigen::all).sin();
+    for (int seg = StShankSeg; seg <= SwFootSeg; ++seg)
+        sinCosRow(A, seg, ws.cosA, ws.sinA);
     const auto& C = ws.cosA;
     const auto& S = ws.sinA;
 

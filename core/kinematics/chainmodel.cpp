@@ -39,8 +39,7 @@ void ChainModel::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorks
             ws.absAngle.row(0) = q.row(0).array();
         else
             ws.absAngle.row(j) = ws.absAngle.row(j - 1) + q.row(j).array();
-        ws.cosA.row(j) = ws.absAngle.row(j).cos();
-        ws.sinA.row(j) = ws.absAngle.row(j).sin();
+        sinCosRow(ws.absAngle, j, ws.cosA, ws.sinA);
         const ChainLink& l = m_desc.links[size_t(j)];
         ws.px.row(j + 2) = ws.px.row(j + 1) + l.length * ws.cosA.row(j);
         ws.py.row(j + 2) = ws.py.row(j + 1) + l.length * ws.sinA.row(j);

@@ -15,6 +15,9 @@ public:
     /// Fitness (lower is better) of every column of `positions` (dimension() x P) into `fitness` (P).
     /// Called from the solver's hot loop: must not allocate.
     virtual void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions, Eigen::Ref<Eigen::VectorXd> fitness) = 0;
+    /// A periodic dimension (a joint that turns a full circle: upper - lower = one period) wraps around instead of
+    /// being bounded. Asked once, when a swarm is built.
+    virtual bool periodic(int /*dimension*/) const { return false; }
     /// Whether `x` (with fitness `f`) already meets the goal; asked each time the best improves.
     virtual bool satisfied(const Eigen::Ref<const Eigen::VectorXd>& /*x*/, double /*f*/) { return false; }
 };

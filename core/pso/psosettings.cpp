@@ -1,5 +1,7 @@
 #include "pso/psosettings.h"
 
+#include <QLocale>
+
 #include <cmath>
 
 namespace gs {
@@ -33,7 +35,6 @@ const std::pair<StopReason, const char*> kStop[] = {
     {StopReason::Stalled, "stalled"},       {StopReason::TimeBudget, "time_budget"},
     {StopReason::Cancelled, "cancelled"},   {StopReason::InvalidInput, "invalid_input"}};
 
-constexpr double kDefaultC = 1.49618;
 }  // namespace
 
 QString nameOf(InertiaMode m) { return name(m, kInertia); }
@@ -45,19 +46,12 @@ std::optional<Topology> topologyFromString(const QString& s) { return lookup(s, 
 std::optional<BoundHandling> boundHandlingFromString(const QString& s) { return lookup(s, kBounds); }
 std::optional<StopReason> stopReasonFromString(const QString& s) { return lookup(s, kStop); }
 
-double PsoSettings::effectiveC1() const
-{
-    return inertia == InertiaMode::Constriction && c1 == kDefaultC ? 2.05 : c1;
-}
-double PsoSettings::effectiveC2() const
-{
-    return inertia == InertiaMode::Constriction && c2 == kDefaultC ? 2.05 : c2;
-}
 
 QString PsoSettings::validate() const
 {
     auto bad = [](const char* field, double v, const char* why) {
-        return QStringLiteral("pso.%1 = %2: %3").arg(QLatin1String(field)).arg(v).arg(QLatin1String(why));
+        return QStringLiteral("pso.%1 = %2: %3")
+            .arg(QLatin1String(field), QString::number(v, 'g', QLocale::FloatingPointShortest), QLatin1String(why));
     };
     const auto finite = [](double v) { return std::isfinite(v); };
     if (particles < 1)

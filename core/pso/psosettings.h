@@ -41,8 +41,8 @@ struct PsoSettings {
     double wStart = 0.9;     ///< Linear mode
     double wEnd = 0.4;       ///< Linear mode
     double chi = 0.7298;     ///< Constriction mode
-    double c1 = 1.49618;     ///< cognitive acceleration (Constriction mode: 2.05 when left at this default)
-    double c2 = 1.49618;     ///< social acceleration (Constriction mode: 2.05 when left at this default)
+    double c1 = 1.49618;     ///< cognitive acceleration (Clerc's constriction uses 2.05: set it with the mode)
+    double c2 = 1.49618;     ///< social acceleration (likewise)
     double vmaxFraction = 0.5;  ///< |v_d| <= vmaxFraction * (upper_d - lower_d)
     Topology topology = Topology::Global;
     int ringNeighbours = 1;  ///< Ring: neighbours on each side
@@ -56,9 +56,13 @@ struct PsoSettings {
     double warmFraction = 0.5;   ///< with a warm start: share of the swarm seeded around the pose
     double warmSpread = 0.05;    ///< with a warm start: half-width around the pose, as a fraction of each range
 
-    /// The effective accelerations (Constriction with the default c1/c2 uses Clerc's 2.05).
-    double effectiveC1() const;
-    double effectiveC2() const;
+    /// Clerc's constriction as published: chi = 0.7298, c1 = c2 = 2.05.
+    void useConstriction()
+    {
+        inertia = InertiaMode::Constriction;
+        chi = 0.7298;
+        c1 = c2 = 2.05;
+    }
     /// Empty when valid, otherwise a message naming the setting, its value and the reason.
     QString validate() const;
 };

@@ -30,6 +30,8 @@ Swarm::Swarm(Problem& problem, const PsoSettings& settings)
         return;
     m_range = m_ub - m_lb;
     m_vmax = settings.vmaxFraction * m_range;
+    for (int d = 0; d < m_dim; ++d)
+        m_periodic.push_back(problem.periodic(d) ? 1 : 0);
     m_x.resize(m_dim, m_n);
     m_v.resize(m_dim, m_n);
     m_pbest.resize(m_dim, m_n);
@@ -83,7 +85,7 @@ std::vector<int> Swarm::neighbourhood(int i) const
 
 void Swarm::initialize(const Eigen::VectorXd* warmStart)
 {
-    m_rng.seed(m_settings.seed);
+    m_rng.seed64(m_settings.seed);
     int warm = 0;
     if (warmStart && warmStart->size() == m_dim)
         warm = std::clamp(int(std::lround(m_settings.warmFraction * m_n)), 1, m_n);
@@ -180,6 +182,10 @@ void Swarm::applyBounds(int d, int i)
     double& x = m_x(d, i);
     if (x >= m_lb[d] && x <= m_ub[d])
         return;
+    if (m_periodic[size_t(d)]) {  // a full-circle joint: the same angle, one turn over
+        x = m_lb[d] + std::fmod(std::fmod(x - m_lb[d], m_range[d]) + m_range[d], m_range[d]);
+        return;
+    }
     double& v = m_v(d, i);
     switch (m_settings.bounds) {
     case BoundHandling::Clamp:
@@ -209,7 +215,7 @@ void Swarm::step()
         w = 1.0;
         scale = s.chi;
     }
-    const double c1 = s.effectiveC1(), c2 = s.effectiveC2();
+    const double c1 = s.c1, c2 = s.c2;
     for (int i = 0; i < m_n; ++i) {
         const int nb = m_nbest[size_t(i)];
         for (int d = 0; d < m_dim; ++d) {
@@ -317,6 +323,10 @@ PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::Ve
             giveUp = StopReason::MaxIterations;
         else if (m_settings.stallIterations > 0 && m_iteration - m_lastGain >= m_settings.stallIterations) {
             if (m_restarts < m_settings.restarts) {
+                if (hook && hook->beforeGivingUp(*this)) {  // a last try in this basin first
+                    reason = StopReason::Converged;
+                    break;
+                }
                 restart();
                 done = satisfied();
                 continue;

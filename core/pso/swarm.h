@@ -9,12 +9,12 @@
 
 #include "pso/problem.h"
 #include "pso/psosettings.h"
+#include "pso/rng.h"
 
 #include <Eigen/Core>
 #include <QString>
 
 #include <functional>
-#include <random>
 #include <stop_token>
 #include <vector>
 
@@ -56,7 +56,8 @@ public:
     virtual ~SwarmHook() = default;
     /// After initialisation and after each iteration; return true when the goal is met.
     virtual bool afterIteration(Swarm&) { return false; }
-    /// Once, when the run is about to stop unsatisfied; return true when the goal is met after all.
+    /// When the swarm has stalled (before a restart) or is about to stop unsatisfied; return true when the goal is
+    /// met after all.
     virtual bool beforeGivingUp(Swarm&) { return false; }
 };
 
@@ -67,6 +68,8 @@ public:
     /// Non-empty when the settings or the problem's bounds are unusable (then run() returns InvalidInput).
     const QString& error() const { return m_error; }
     const PsoSettings& settings() const { return m_settings; }
+    /// The seed of the next initialize() (which re-seeds, so every run is reproducible).
+    void setSeed(std::uint64_t seed) { m_settings.seed = seed; }
 
     /// Random positions and velocities from the seed; with `warmStart` (dimension values), part of the
     /// swarm around it (its first particle exactly on it, clamped into the bounds).
@@ -98,7 +101,7 @@ public:
     void offerBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness, long long evaluationsSpent);
 
 private:
-    double uniform01() { return double(m_rng() >> 11) * 0x1.0p-53; }
+    double uniform01() { return m_rng.uniform01(); }
     void updateBests();
     void applyBounds(int d, int i);
     void recallArchive();
@@ -109,10 +112,11 @@ private:
     int m_dim = 0;
     int m_n = 0;
     Eigen::VectorXd m_lb, m_ub, m_range, m_vmax;
+    std::vector<char> m_periodic;
     Eigen::MatrixXd m_x, m_v, m_pbest;
     Eigen::VectorXd m_fit, m_pbestFit, m_best;
     std::vector<int> m_nbOffset, m_nbIndex, m_nbest;
-    std::mt19937_64 m_rng;
+    SwarmRng m_rng;
     double m_bestFit = 0.0;
     int m_bestIndex = 0;
     int m_iteration = 0;
