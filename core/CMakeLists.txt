@@ -17,6 +17,7 @@ qt_add_library(gaitswarm_core STATIC
     gait/gaitparameters.h gait/gaitparameters.cpp
     gait/gaitframe.h
     gait/gaitgenerator.h gait/gaitgenerator.cpp
+    io/fileio.h io/fileio.cpp
     io/jsonreader.h io/jsonreader.cpp
     link/servomap.h link/servomap.cpp
     io/robotfile.h io/robotfile.cpp

@@ -1,10 +1,10 @@
 #include "io/gaitfile.h"
 
+#include "io/fileio.h"
 #include "io/jsonreader.h"
 #include "io/projectfile.h"
 #include "io/robotfile.h"
 
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -21,17 +21,6 @@ const char* const kJoints[] = {"left_hip", "left_knee", "left_ankle", "right_hip
 
 QString num(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
 QJsonArray pair(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
-
-QString writeAtomically(const QString& path, const QByteArray& data)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
-    f.write(data);
-    if (!f.commit())
-        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
-    return QString();
-}
 
 std::optional<GaitPhase> phaseFromName(const QString& s)
 {
@@ -140,7 +129,7 @@ QString saveGait(const Gait& gait, const QString& path)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix == QLatin1String("json"))
-        return writeAtomically(path, QJsonDocument(gaitToJson(gait)).toJson(QJsonDocument::Indented));
+        return writeFileAtomically(path, QJsonDocument(gaitToJson(gait)).toJson(QJsonDocument::Indented));
     if (suffix != QLatin1String("csv"))
         return QStringLiteral("%1: unknown gait file type \"%2\" (expected .csv or .json)").arg(path, suffix);
     QJsonObject report = qualityToJson(gait.quality);
@@ -173,13 +162,7 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     if (!root)
         return {std::nullopt, r.error()};
     r.onlyKeys(*root, QString(), {"format", "version", "robot", "gait", "pso", "cancelled", "quality", "joints", "frames"});
-    const QString format = r.string(*root, "format", QString());
-    if (r.ok() && format != QLatin1String("gaitswarm-gait"))
-        r.fail(QStringLiteral("format"), QJsonValue(format), QStringLiteral("must be \"gaitswarm-gait\""));
-    const int version = r.integer(*root, "version", QString());
-    if (r.ok() && version != kGaitFormatVersion)
-        r.fail(QStringLiteral("version"), QString::number(version),
-               QStringLiteral("unsupported version (this build reads version %1)").arg(kGaitFormatVersion));
+    r.header(*root, "gaitswarm-gait", kGaitFormatVersion);
     if (!r.ok())
         return {std::nullopt, r.error()};
     Gait g;
@@ -288,10 +271,10 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
 
 GaitLoad loadGaitJson(const QString& path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot read: %2").arg(path, f.errorString())};
-    return parseGaitJson(f.readAll(), path);
+    QByteArray data;
+    if (QString e = readWholeFile(path, data); !e.isEmpty())
+        return {std::nullopt, e};
+    return parseGaitJson(data, path);
 }
 
 }  // namespace gs

@@ -47,6 +47,17 @@ void JsonReader::fail(const QString& path, const QString& valueText, const QStri
         m_error = QStringLiteral("%1: %2 = %3: %4").arg(m_file, m_base.isEmpty() ? path : join(m_base, path), valueText, reason);
 }
 
+void JsonReader::header(const QJsonObject& root, const char* format, int version)
+{
+    const QString f = string(root, "format", QString());
+    if (ok() && f != QLatin1String(format))
+        fail(QStringLiteral("format"), QJsonValue(f), QStringLiteral("must be \"%1\"").arg(QLatin1String(format)));
+    const int v = integer(root, "version", QString());
+    if (ok() && v != version)
+        fail(QStringLiteral("version"), QString::number(v),
+             QStringLiteral("unsupported version (this build reads version %1)").arg(version));
+}
+
 void JsonReader::onlyKeys(const QJsonObject& o, const QString& path, std::initializer_list<const char*> allowed)
 {
     for (auto it = o.begin(); it != o.end(); ++it) {

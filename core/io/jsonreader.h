@@ -31,6 +31,8 @@ public:
     void fail(const QString& path, const QString& valueText, const QString& reason);
     void fail(const QString& path, const QJsonValue& v, const QString& reason) { fail(path, describe(v), reason); }
 
+    /// Checks the "format" and "version" members every GaitSwarm file starts with.
+    void header(const QJsonObject& root, const char* format, int version);
     /// Rejects keys outside `allowed` (a typo must not silently fall back to a default).
     void onlyKeys(const QJsonObject& o, const QString& path, std::initializer_list<const char*> allowed);
 

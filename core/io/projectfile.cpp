@@ -1,11 +1,10 @@
 #include "io/projectfile.h"
 
+#include "io/fileio.h"
 #include "io/jsonreader.h"
 #include "io/robotfile.h"
 
-#include <QFile>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 #include <cmath>
 #include <numbers>
@@ -182,13 +181,7 @@ ProjectLoad parseProject(const QByteArray& json, const QString& fileLabel)
     if (!root)
         return {std::nullopt, r.error()};
     r.onlyKeys(*root, QString(), {"format", "version", "name", "robot", "gait", "pso"});
-    const QString format = r.string(*root, "format", QString());
-    if (r.ok() && format != QLatin1String("gaitswarm-project"))
-        r.fail(QStringLiteral("format"), QJsonValue(format), QStringLiteral("must be \"gaitswarm-project\""));
-    const int version = r.integer(*root, "version", QString());
-    if (r.ok() && version != kProjectFormatVersion)
-        r.fail(QStringLiteral("version"), QString::number(version),
-               QStringLiteral("unsupported version (this build reads version %1)").arg(kProjectFormatVersion));
+    r.header(*root, "gaitswarm-project", kProjectFormatVersion);
     if (!r.ok())
         return {std::nullopt, r.error()};
     Project p;
@@ -219,10 +212,10 @@ ProjectLoad parseProject(const QByteArray& json, const QString& fileLabel)
 
 ProjectLoad loadProjectFile(const QString& path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot read: %2").arg(path, f.errorString())};
-    return parseProject(f.readAll(), path);
+    QByteArray data;
+    if (QString e = readWholeFile(path, data); !e.isEmpty())
+        return {std::nullopt, e};
+    return parseProject(data, path);
 }
 
 Project defaultProject()
@@ -244,13 +237,7 @@ QJsonObject projectToJson(const Project& p)
 
 QString saveProjectFile(const Project& p, const QString& path)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
-    f.write(QJsonDocument(projectToJson(p)).toJson(QJsonDocument::Indented));
-    if (!f.commit())
-        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
-    return QString();
+    return writeFileAtomically(path, QJsonDocument(projectToJson(p)).toJson(QJsonDocument::Indented));
 }
 
 }  // namespace gs

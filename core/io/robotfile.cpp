@@ -1,13 +1,12 @@
 #include "io/robotfile.h"
 
+#include "io/fileio.h"
 #include "io/jsonreader.h"
 #include "kinematics/chainmodel.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLocale>
-#include <QSaveFile>
 
 #include <cmath>
 #include <numbers>
@@ -232,13 +231,7 @@ RobotLoad parseRobot(const QJsonObject& root, const QString& fileLabel, const QS
 {
     JsonReader r(fileLabel, path);
     RobotLoad out;
-    const QString format = r.string(root, "format", QString());
-    if (r.ok() && format != QLatin1String("gaitswarm-robot"))
-        r.fail(QStringLiteral("format"), QJsonValue(format), QStringLiteral("must be \"gaitswarm-robot\""));
-    const int version = r.integer(root, "version", QString());
-    if (r.ok() && version != kRobotFormatVersion)
-        r.fail(QStringLiteral("version"), QString::number(version),
-               QStringLiteral("unsupported version (this build reads version %1)").arg(kRobotFormatVersion));
+    r.header(root, "gaitswarm-robot", kRobotFormatVersion);
     const QString name = r.string(root, "name", QString());
     const QString type = r.string(root, "type", QString());
     if (r.ok() && root.contains(QLatin1String("source")) && !root.value(QLatin1String("source")).isString())
@@ -273,10 +266,10 @@ RobotLoad parseRobot(const QByteArray& json, const QString& fileLabel)
 
 RobotLoad loadRobotFile(const QString& path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return RobotLoad{std::nullopt, QStringLiteral("%1: cannot read: %2").arg(path, f.errorString())};
-    return parseRobot(f.readAll(), path);
+    QByteArray data;
+    if (QString e = readWholeFile(path, data); !e.isEmpty())
+        return RobotLoad{std::nullopt, e};
+    return parseRobot(data, path);
 }
 
 RobotDescription defaultRobot()
@@ -338,13 +331,7 @@ QJsonObject robotToJson(const RobotDescription& robot)
 
 QString saveRobotFile(const RobotDescription& robot, const QString& path)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
-    f.write(QJsonDocument(robotToJson(robot)).toJson(QJsonDocument::Indented));
-    if (!f.commit())
-        return QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
-    return QString();
+    return writeFileAtomically(path, QJsonDocument(robotToJson(robot)).toJson(QJsonDocument::Indented));
 }
 
 std::shared_ptr<const KinematicModel> makeModel(const RobotDescription& robot, Side stance, Eigen::Vector2d stanceFoot)
