@@ -117,9 +117,9 @@ void IkProblem::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions, Eig
         const auto d = ws.angles.row(m_angleRows[k]) - a.targetRad;
         f += a.weight * (d - kTwoPi * (d / kTwoPi).round()).square();
     }
-    if (m_goal.referenceWeight > 0.0)
-        f += m_goal.referenceWeight
-             * (positions.colwise() - m_goal.reference).colwise().squaredNorm().array();
+    if (m_goal.referenceWeight > 0.0)  // column by column: a partial reduction would allocate a temporary
+        for (Eigen::Index i = 0; i < positions.cols(); ++i)
+            fitness[i] += m_goal.referenceWeight * (positions.col(i) - m_goal.reference).squaredNorm();
 }
 
 double IkProblem::targetCost(const Eigen::Ref<const Eigen::VectorXd>& x)

@@ -38,6 +38,7 @@ Swarm::Swarm(Problem& problem, const PsoSettings& settings)
     m_fit.resize(m_n);
     m_pbestFit.resize(m_n);
     m_best.resize(m_dim);
+    m_archive.resize(m_dim);
     m_nbest.assign(size_t(m_n), 0);
 
     // Neighbourhoods as a flat index list (CSR): particle i's neighbours are m_nbIndex[offset[i], offset[i+1]).

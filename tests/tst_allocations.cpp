@@ -1,0 +1,102 @@
+// "The hot solver loop allocates nothing", measured: every operator new in this process is counted.
+
+#include "ik/ikproblem.h"
+#include "ik/refiner.h"
+#include "io/robotfile.h"
+#include "pso/swarm.h"
+
+#include <QTest>
+
+#include <atomic>
+#include <vector>
+
+// Every heap allocation of the process goes through malloc (operator new and Eigen's aligned_malloc too), so the
+// test interposes malloc, calloc and realloc over glibc's own.
+namespace {
+std::atomic<long long> g_allocations{0};
+}
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* malloc(size_t n)
+{
+    ++g_allocations;
+    return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t m)
+{
+    ++g_allocations;
+    return __libc_calloc(n, m);
+}
+void* realloc(void* p, size_t n)
+{
+    ++g_allocations;
+    return __libc_realloc(p, n);
+}
+}
+
+using namespace gs;
+
+class TestAllocations : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void swarmStepsAndBatchFitnessAllocateNothing()
+    {
+        const auto model = makeModel(defaultRobot(), Side::Left);
+        IkProblem problem(model, 24);
+        IkGoal goal;
+        goal.points = {{QStringLiteral("com"), {0.01, 0.145}}, {QStringLiteral("swing_foot"), {0.03, 0.01}}};
+        goal.angles = {{QStringLiteral("torso_pitch"), 0.0, 0.01}, {QStringLiteral("swing_sole"), 0.0, 0.01}};
+        goal.reference = Eigen::VectorXd::Constant(6, 0.2);
+        goal.referenceWeight = 1e-6;
+        QVERIFY(problem.setGoal(goal).isEmpty());
+        for (Topology t : {Topology::Global, Topology::Ring, Topology::VonNeumann}) {
+            PsoSettings s;
+            s.particles = 24;
+            s.topology = t;
+            Swarm swarm(problem, s);
+            const Eigen::VectorXd warm = Eigen::VectorXd::Constant(6, 0.3);
+            const long long before = g_allocations;
+            swarm.initialize(&warm);
+            for (int i = 0; i < 200; ++i)
+                swarm.step();
+            swarm.restart();
+            swarm.step();
+            QCOMPARE(g_allocations - before, 0LL);
+            QVERIFY(swarm.bestFitness() < 1e-2);  // it did work
+        }
+    }
+
+    void refinementAllocatesNothing()
+    {
+        const auto model = makeModel(defaultRobot(), Side::Left);
+        IkProblem problem(model, 24);
+        IkGoal goal;
+        goal.points = {{QStringLiteral("swing_foot"), {0.03, 0.01}}};
+        goal.angles = {{QStringLiteral("swing_sole"), 0.0, 0.01}};
+        QVERIFY(problem.setGoal(goal).isEmpty());
+        Refiner refiner(problem);
+        Eigen::VectorXd x = Eigen::VectorXd::Constant(6, 0.3);
+        const long long before = g_allocations;
+        const Refiner::Outcome o = refiner.refine(x, 40);
+        QCOMPARE(g_allocations - before, 0LL);
+        QVERIFY(o.residual < 1e-6);
+    }
+
+    void theCounterCounts()
+    {
+        // A test that cannot fail is a defect: show that an Eigen allocation and an operator new are both seen.
+        long long before = g_allocations;
+        Eigen::VectorXd v(100);
+        v.setZero();
+        QVERIFY(g_allocations - before >= 1);
+        before = g_allocations;
+        auto* p = new std::vector<int>(10);
+        QVERIFY(g_allocations - before >= 2);
+        delete p;
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAllocations)
+#include "tst_allocations.moc"
