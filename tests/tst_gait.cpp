@@ -1,10 +1,13 @@
 // The walk plan (LIPM, continuity, swing trajectory) and the generated gait checked by independent FK.
 
 #include "gait/gaitgenerator.h"
+#include "io/gaitfile.h"
 #include "io/projectfile.h"
 #include "io/robotfile.h"
 #include "support/bipedfk.h"
 
+#include <QFile>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -141,44 +144,55 @@ private Q_SLOTS:
         }
     }
 
-    void everyFrameCheckedByIndependentFk()
+    void everyExportedFrameCheckedByIndependentFk()
     {
+        // Export the default gait, then read the CSV back as plain text: the file's angles alone, through the
+        // independent FK, must give the file's achieved COM and swing foot, and those the references.
         const Gait& g = defaultGait();
         QVERIFY(g.quality.ok());
-        QCOMPARE(g.quality.framesNotConverged, 0);
-        QCOMPARE(g.quality.framesUnstable, 0);
-        const double tol = g.parameters.ik.tolerance;
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("walk.csv"));
+        QCOMPARE(saveGait(g, path), QString());
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(file.readAll()).split(u'\n', Qt::SkipEmptyParts);
+        const QStringList header = lines.first().split(u',');
+        const double tol = g.parameters.ik.tolerance, angleTol = g.parameters.ik.angleTolerance;
         const auto model = makeModel(g.robot);
-        for (const GaitFrame& f : g.frames) {
-            // Where is the stance foot? In single support the frame's support polygon is its sole.
-            const double stanceX = f.phase == GaitPhase::DoubleSupport ? std::nan("") : f.supportMin + g.robot.biped.foot.heel;
-            if (std::isnan(stanceX))
-                continue;  // checked below from the swing foot
-            const test::BipedPoints q = test::bipedFk(g.robot.biped, f.stance == Side::Left, stanceX, f.angles);
-            QVERIFY2((q.com - f.com).norm() < 1e-12, qPrintable(QString::number(f.time)));
-            QVERIFY2((q.swingFoot - f.swing).norm() < 1e-12, qPrintable(QString::number(f.time)));
-            QVERIFY2((f.com - f.comRef).norm() <= tol, qPrintable(QString::number(f.time)));
-            QVERIFY2((f.swing - f.swingRef).norm() <= tol, qPrintable(QString::number(f.time)));
-            QVERIFY(std::abs(q.swingSole) <= g.parameters.ik.angleTolerance);
-            QVERIFY(std::abs(q.torsoPitch - g.parameters.torsoPitch) <= g.parameters.ik.angleTolerance);
-            QVERIFY((f.angles.array() >= model->lowerLimits().array()).all());
-            QVERIFY((f.angles.array() <= model->upperLimits().array()).all());
+        int rows = 0;
+        for (qsizetype i = 1; i < lines.size(); ++i) {
+            const QStringList row = lines[i].split(u',');
+            auto col = [&](const char* name) {
+                const qsizetype k = header.indexOf(QLatin1String(name));
+                if (k < 0)
+                    qFatal("no column %s", name);
+                return row[k];
+            };
+            auto num = [&](const char* name) { return col(name).toDouble(); };
+            Eigen::VectorXd q(6);
+            int j = 0;
+            for (const char* joint : {"left_hip_deg", "left_knee_deg", "left_ankle_deg", "right_hip_deg", "right_knee_deg", "right_ankle_deg"})
+                q[j++] = num(joint) * kDeg;
+            const test::BipedPoints p = test::bipedFk(g.robot.biped, col("stance") == QLatin1String("left"), num("stance_foot_x_m"), q);
+            const QString at = QStringLiteral("t = %1 s").arg(col("time_s"));
+            const Eigen::Vector2d com(num("com_x_m"), num("com_y_m")), swing(num("swing_x_m"), num("swing_y_m"));
+            QVERIFY2((p.com - com).norm() < 1e-12, qPrintable(at));
+            QVERIFY2((p.swingFoot - swing).norm() < 1e-12, qPrintable(at));
+            QVERIFY2((com - Eigen::Vector2d(num("com_ref_x_m"), num("com_ref_y_m"))).norm() <= tol, qPrintable(at));
+            QVERIFY2((swing - Eigen::Vector2d(num("swing_ref_x_m"), num("swing_ref_y_m"))).norm() <= tol, qPrintable(at));
+            QVERIFY2(std::abs(p.swingSole) <= angleTol, qPrintable(at));
+            QVERIFY2(std::abs(p.torsoPitch - g.parameters.torsoPitch) <= angleTol, qPrintable(at));
+            QVERIFY2((q.array() >= model->lowerLimits().array() - 1e-12).all() && (q.array() <= model->upperLimits().array() + 1e-12).all(),
+                     qPrintable(at));
+            QCOMPARE(col("status"), QStringLiteral("converged"));
+            QVERIFY(num("com_margin_m") > 0 && col("stable") == QLatin1String("1"));
+            // The support polygon holds the stance foot's sole, and in double support the other foot's too.
+            QVERIFY(num("support_min_x_m") <= num("stance_foot_x_m") - g.robot.biped.foot.heel + 1e-12);
+            QVERIFY(num("support_max_x_m") >= num("stance_foot_x_m") + g.robot.biped.foot.toe - 1e-12);
+            ++rows;
         }
-        // Double support: the stance is where the swing foot of that frame's reference says the other foot is not;
-        // both feet are on their footprints, so root the independent FK at each and compare.
-        int ds = 0;
-        for (const GaitFrame& f : g.frames) {
-            if (f.phase != GaitPhase::DoubleSupport)
-                continue;
-            ++ds;
-            const double a = f.supportMin + g.robot.biped.foot.heel, b = f.supportMax - g.robot.biped.foot.toe;
-            const double stanceX = std::abs(f.swingRef.x() - a) < 1e-12 ? b : a;
-            const test::BipedPoints q = test::bipedFk(g.robot.biped, f.stance == Side::Left, stanceX, f.angles);
-            QVERIFY2((q.com - f.com).norm() < 1e-12, qPrintable(QString::number(f.time)));
-            QVERIFY((f.com - f.comRef).norm() <= tol);
-            QVERIFY(std::abs(q.swingFoot.y()) <= tol);  // both feet on the ground
-        }
-        QVERIFY(ds > 100);
+        QCOMPARE(rows, int(g.frames.size()));
+        QVERIFY(rows > 400);
     }
 
     void continuityBoundHolds()

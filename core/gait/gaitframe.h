@@ -15,6 +15,7 @@ struct GaitFrame {
     GaitPhase phase = GaitPhase::DoubleSupport;
     int step = 0;
     Side stance = Side::Left;  ///< the foot the chain is rooted at
+    double stanceX = 0.0;      ///< m, x of that foot's sole point under the ankle (on the ground, y = 0)
     Eigen::VectorXd angles;    ///< rad, left_hip, left_knee, left_ankle, right_hip, right_knee, right_ankle
     Eigen::Vector2d comRef = Eigen::Vector2d::Zero(), com = Eigen::Vector2d::Zero();
     Eigen::Vector2d swingRef = Eigen::Vector2d::Zero(), swing = Eigen::Vector2d::Zero();  ///< the non-stance foot

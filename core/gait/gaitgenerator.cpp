@@ -80,6 +80,7 @@ void evaluateFrames(const RobotDescription& robot, const GaitParameters& params,
         f.phase = ph.phase;
         f.step = ph.step;
         f.stance = ph.stance;
+        f.stanceX = ph.stanceX;
         const BipedModel model(robot.biped, ph.stance, {ph.stanceX, 0.0});
         const auto pose = model.pose(f.angles);
         f.com = pose.com();

@@ -33,7 +33,8 @@ std::optional<GaitPhase> phaseFromName(const QString& s)
 
 QStringList gaitCsvColumns()
 {
-    QStringList c{QStringLiteral("time_s"), QStringLiteral("phase"), QStringLiteral("step"), QStringLiteral("stance")};
+    QStringList c{QStringLiteral("time_s"), QStringLiteral("phase"), QStringLiteral("step"), QStringLiteral("stance"),
+                  QStringLiteral("stance_foot_x_m")};
     for (const char* j : kJoints)
         c << QStringLiteral("%1_deg").arg(QLatin1String(j));
     c << QStringLiteral("com_ref_x_m") << QStringLiteral("com_ref_y_m") << QStringLiteral("com_x_m") << QStringLiteral("com_y_m")
@@ -50,7 +51,7 @@ QByteArray gaitToCsv(const Gait& gait)
 {
     QString out = gaitCsvColumns().join(u',') + u'\n';
     for (const GaitFrame& f : gait.frames) {
-        QStringList row{num(f.time), phaseName(f.phase), QString::number(f.step), sideName(f.stance)};
+        QStringList row{num(f.time), phaseName(f.phase), QString::number(f.step), sideName(f.stance), num(f.stanceX)};
         for (int j = 0; j < f.angles.size(); ++j)
             row << num(f.angles[j] / kDeg);
         row << num(f.comRef.x()) << num(f.comRef.y()) << num(f.com.x()) << num(f.com.y()) << num(f.swingRef.x())
@@ -94,6 +95,7 @@ QJsonObject gaitToJson(const Gait& gait)
                                   {QStringLiteral("phase"), phaseName(f.phase)},
                                   {QStringLiteral("step"), f.step},
                                   {QStringLiteral("stance"), sideName(f.stance)},
+                                  {QStringLiteral("stance_foot_x"), f.stanceX},
                                   {QStringLiteral("angles_deg"), angles},
                                   {QStringLiteral("com_ref"), pair(f.comRef)},
                                   {QStringLiteral("com"), pair(f.com)},
@@ -185,7 +187,7 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
             break;
         }
         const QJsonObject o = frames[i].toObject();
-        r.onlyKeys(o, path, {"time_s", "phase", "step", "stance", "angles_deg", "com_ref", "com", "swing_ref", "swing",
+        r.onlyKeys(o, path, {"time_s", "phase", "step", "stance", "stance_foot_x", "angles_deg", "com_ref", "com", "swing_ref", "swing",
                              "zmp_ref_x", "zmp_x", "support_x", "com_margin_m", "zmp_margin_m", "ankle_torque_nm",
                              "status", "residual_m", "angle_residual_deg", "iterations", "evaluations"});
         GaitFrame f;
@@ -200,6 +202,7 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
         if (r.ok() && stance != QLatin1String("left") && stance != QLatin1String("right"))
             r.fail(JsonReader::join(path, QStringLiteral("stance")), o.value(QLatin1String("stance")), QStringLiteral("expected left or right"));
         f.stance = stance == QLatin1String("right") ? Side::Right : Side::Left;
+        f.stanceX = r.number(o, "stance_foot_x", path);
         const QJsonArray angles = r.array(o, "angles_deg", path);
         if (r.ok() && angles.size() != BipedModel::kDof)
             r.fail(JsonReader::join(path, QStringLiteral("angles_deg")), QJsonValue(angles), QStringLiteral("must hold 6 angles"));
