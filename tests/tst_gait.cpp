@@ -94,6 +94,50 @@ private Q_SLOTS:
                 QVERIFY(std::abs(plan.zmp(0.5 * (ph.t0 + ph.t1)) - ph.stanceX) < 1e-12);
     }
 
+    void comReferenceStaysOverTheFeetForAnyTiming_data()
+    {
+        QTest::addColumn<double>("period");
+        QTest::addColumn<double>("ratio");
+        QTest::addColumn<double>("zc");
+        QTest::addColumn<double>("step");
+        QTest::addRow("long single support, low COM") << 1.2 << 0.2 << 0.13 << 0.02;  // Tss = 8 Tc
+        QTest::addRow("very long single support") << 3.0 << 0.1 << 0.10 << 0.04;
+        QTest::addRow("short and quick") << 0.3 << 0.3 << 0.16 << 0.05;
+        QTest::addRow("mostly double support") << 0.8 << 0.8 << 0.145 << 0.04;
+        QTest::addRow("walking backward") << 0.8 << 0.2 << 0.145 << -0.03;
+    }
+    void comReferenceStaysOverTheFeetForAnyTiming()
+    {
+        // A regression guard: the COM reference must stay between the rearmost and the foremost footprint, with
+        // continuous velocity, whatever the ratio of single-support time to the pendulum's time constant.
+        QFETCH(double, period);
+        QFETCH(double, ratio);
+        QFETCH(double, zc);
+        QFETCH(double, step);
+        PlanInputs in;
+        in.period = period;
+        in.doubleSupportRatio = ratio;
+        in.comHeight = zc;
+        in.stepLength = step;
+        in.steps = 5;
+        const WalkPlan plan(in);
+        const double lo = std::min(0.0, 4 * step), hi = std::max(0.0, 4 * step);
+        double previousV = 0.0;
+        for (int i = 0; i <= 20000; ++i) {
+            const double t = plan.duration() * i / 20000;
+            const lipm::State s = plan.comX(t);
+            QVERIFY2(s.x >= lo - 0.25 * std::abs(step) && s.x <= hi + 0.25 * std::abs(step),
+                     qPrintable(QStringLiteral("COM x %1 at %2 s").arg(s.x).arg(t)));
+            if (i > 0)
+                QVERIFY2(std::abs(s.v - previousV) < 0.01, qPrintable(QStringLiteral("velocity jump at %1 s").arg(t)));
+            previousV = s.v;
+        }
+        // In single support the COM passes over the stance foot (it enters behind and leaves ahead).
+        for (const PhaseSpan& ph : plan.phases())
+            if (ph.phase != GaitPhase::DoubleSupport && ph.step > 1 && ph.step < in.steps)
+                QVERIFY((ph.x0 - ph.stanceX) * (ph.x1 - ph.stanceX) < 0);
+    }
+
     void footprintsAlternateAndClose()
     {
         PlanInputs in;
@@ -247,6 +291,10 @@ private Q_SLOTS:
         for (const GaitFrame& f : o.gait->frames)
             flagged += f.status != StopReason::Converged;
         QCOMPARE(flagged, o.gait->quality.framesNotConverged);
+        int atLimit = 0;
+        for (int hits : o.gait->quality.limitHits)
+            atLimit += hits;
+        QVERIFY(atLimit > 0);  // the report says which joints ran out of range
         QVERIFY(o.gait->quality.maxComError > p.gait.ik.tolerance || o.gait->quality.maxSwingError > p.gait.ik.tolerance);
     }
 

@@ -84,6 +84,25 @@ private Q_SLOTS:
         QVERIFY(std::abs(again.minComMargin - b.quality.minComMargin) < 1e-12);
     }
 
+    void flaggedGaitRoundTrips()
+    {
+        Project p = defaultProject();
+        p.gait.steps = 2;
+        p.gait.stepLength = 0.3;
+        p.gait.ik.pso.stallIterations = 20;
+        p.gait.ik.pso.restarts = 0;
+        const Gait g = *generateGait(p.robot, p.gait).gait;
+        QVERIFY(!g.quality.ok());
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("flagged.json"));
+        QCOMPARE(saveGait(g, path), QString());
+        const GaitLoad l = loadGaitJson(path);
+        QVERIFY2(l.gait, qPrintable(l.error));
+        QCOMPARE(qualityToJson(l.gait->quality), qualityToJson(g.quality));
+        QVERIFY(!qualityToJson(g.quality).value(QLatin1String("not_converged_at_limit")).toObject().isEmpty());
+        QCOMPARE(l.gait->quality.limitHits, g.quality.limitHits);
+    }
+
     void csvIsPlainAndComplete()
     {
         QTemporaryDir dir;

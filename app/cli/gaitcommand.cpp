@@ -3,6 +3,7 @@
 #include "cli/clioptions.h"
 #include "io/gaitfile.h"
 #include "io/projectfile.h"
+#include "io/robotfile.h"
 
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -82,6 +83,13 @@ QString report(const Gait& g)
              .arg(q.maxJointStep / kDeg, 0, 'f', 2).arg(q.maxJointSpeed / kDeg, 0, 'f', 1).arg(q.framesOverSpeed)
              .arg(p.maxJointSpeed / kDeg, 0, 'f', 0);
     t << QStringLiteral("re-rooting  max point jump %1 m\n").arg(q.maxRerootJump, 0, 'g', 3);
+    QStringList limited;
+    const auto model = makeModel(g.robot);
+    for (size_t j = 0; j < q.limitHits.size(); ++j)
+        if (q.limitHits[j] > 0)
+            limited << QStringLiteral("%1 in %2").arg(model->joints()[j].name).arg(q.limitHits[j]);
+    if (!limited.isEmpty())
+        t << "limits      joints on a limit in non-converged frames: " << limited.join(QStringLiteral(", ")) << '\n';
     t << QStringLiteral("solver      %1 FK evaluations, %2 ms\n").arg(q.evaluations).arg(q.timeMs, 0, 'f', 1);
     if (g.cancelled)
         t << "result      CANCELLED\n";

@@ -64,10 +64,13 @@ void evaluateFrames(const RobotDescription& robot, const GaitParameters& params,
 {
     const WalkPlan plan(planInputs(robot, params));
     const double dt = 1.0 / params.rate;
-    const double mass = makeModel(robot)->totalMass();
+    const auto model0 = makeModel(robot);
+    const double mass = model0->totalMass();
+    const Eigen::VectorXd lower = model0->lowerLimits(), upper = model0->upperLimits();
     const int n = int(frames.size());
     q = QualityReport{};
     q.frames = n;
+    q.limitHits.assign(size_t(model0->dof()), 0);
     q.minComMargin = q.minZmpMargin = std::numeric_limits<double>::infinity();
     if (n == 0) {
         q.minComMargin = q.minZmpMargin = 0.0;
@@ -114,6 +117,9 @@ void evaluateFrames(const RobotDescription& robot, const GaitParameters& params,
         q.minComMargin = std::min(q.minComMargin, f.comMargin);
         q.minZmpMargin = std::min(q.minZmpMargin, f.zmpMargin);
         q.framesNotConverged += f.status != StopReason::Converged;
+        if (f.status != StopReason::Converged)
+            for (int j = 0; j < f.angles.size(); ++j)
+                q.limitHits[size_t(j)] += f.angles[j] <= lower[j] + 1e-9 || f.angles[j] >= upper[j] - 1e-9;
         q.framesUnstable += !f.stable();
         q.framesZmpOutside += f.zmpMargin < 0.0;
         q.evaluations += f.evaluations;

@@ -52,30 +52,21 @@ WalkPlan::WalkPlan(const PlanInputs& in)
         sw = landing;
     }
 
-    // Single-support COM boundaries: middle of (lift-off, stance) -> middle of (stance, landing), moved by half the
-    // double-support travel on either side; the travel depends on the velocities, so iterate to a fixed point.
+    // Single-support COM boundaries. Between the stance feet of consecutive single supports (a gap g) the COM
+    // travels a in the first, the double support's share in between, and a in the second. With the symmetric walk
+    // primitive's boundary speed v(a) = a (1 + C) / (Tc S) (C, S = cosh, sinh of Tss / Tc), the double support
+    // carries v(a) Tds, so g = 2a + v(a) Tds gives a in closed form; 0 <= a < g / 2 for any timing. The walk
+    // starts from rest over the first stance foot and the closing step ends over the last.
+    const double C = std::cosh(tss / m_tc), S = std::sinh(tss / m_tc);
+    const auto share = [&](double gap) { return gap / (2.0 + (1.0 + C) * tds / (m_tc * S)); };
     const auto count = static_cast<size_t>(N);
-    std::vector<double> xs(count), xe(count), vs(count), ve(count), shift(count, 0.0);
-    for (int iter = 0; iter < 50; ++iter) {
-        for (int k = 0; k < N; ++k) {
-            const Step& s = steps[size_t(k)];
-            xs[size_t(k)] = 0.5 * (s.from + s.p) + (k > 0 ? 0.5 * shift[size_t(k - 1)] : 0.0);
-            xe[size_t(k)] = 0.5 * (s.p + s.to) - (k < N - 1 ? 0.5 * shift[size_t(k)] : 0.0);
-            if (k == 0)
-                xs[0] = 0.0;  // from rest over the feet
-            if (k == N - 1)
-                xe[size_t(k)] = s.p;  // the closing step ends with the COM over the stance foot
-            vs[size_t(k)] = lipm::velocityToReach(xs[size_t(k)], xe[size_t(k)], s.p, m_tc, tss);
-            ve[size_t(k)] = lipm::evolve(xs[size_t(k)], vs[size_t(k)], s.p, m_tc, tss).v;
-        }
-        double change = 0.0;
-        for (int k = 0; k + 1 < N; ++k) {
-            const double travel = 0.5 * (ve[size_t(k)] + vs[size_t(k + 1)]) * tds;
-            change = std::max(change, std::abs(travel - shift[size_t(k)]));
-            shift[size_t(k)] = travel;
-        }
-        if (change < 1e-12)
-            break;
+    std::vector<double> xs(count), xe(count), vs(count), ve(count);
+    for (size_t k = 0; k < count; ++k) {
+        const double p = steps[k].p;
+        xs[k] = k == 0 ? p : p - share(p - steps[k - 1].p);
+        xe[k] = k + 1 == count ? p : p + share(steps[k + 1].p - p);
+        vs[k] = lipm::velocityToReach(xs[k], xe[k], p, m_tc, tss);
+        ve[k] = lipm::evolve(xs[k], vs[k], p, m_tc, tss).v;
     }
 
     // The timeline.

@@ -9,9 +9,9 @@
 // Timeline: settle (double support, from rest), then per step a single support of (1 - ratio) * period,
 // a double support of ratio * period between steps, and a final settle (double support, to rest).
 //
-// COM x: in each single support the LIPM over the stance ankle, with the walk-primitive boundary conditions
-// (from the middle between lift-off footprint and stance foot to the middle between stance foot and landing
-// footprint, moved by the double support's travel); in double support a cubic Hermite joining position and
+// COM x: in each single support the LIPM over the stance ankle with walk-primitive boundary conditions: it enters
+// a behind the stance foot and leaves a ahead, where the gap between consecutive stance feet is split as
+// a + (double support's travel at the primitive's speed) + a; in double support a cubic Hermite joins position and
 // velocity; so position and velocity are continuous over the whole walk, from rest to rest.
 // COM y: the constant pendulum height z_c.
 

@@ -11,6 +11,8 @@
 #include <QLocale>
 #include <QSaveFile>
 
+#include <algorithm>
+#include <iterator>
 #include <numbers>
 
 namespace gs {
@@ -67,7 +69,12 @@ QByteArray gaitToCsv(const Gait& gait)
 
 QJsonObject qualityToJson(const QualityReport& q)
 {
+    QJsonObject limits;  // only the joints that explain something
+    for (size_t j = 0; j < q.limitHits.size() && j < std::size(kJoints); ++j)
+        if (q.limitHits[j] > 0)
+            limits.insert(QLatin1String(kJoints[j]), q.limitHits[j]);
     return {{QStringLiteral("ok"), q.ok()},
+            {QStringLiteral("not_converged_at_limit"), limits},
             {QStringLiteral("frames"), q.frames},
             {QStringLiteral("frames_not_converged"), q.framesNotConverged},
             {QStringLiteral("frames_unstable"), q.framesUnstable},
@@ -246,7 +253,7 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     // The stored report, as written (evaluateFrames() recomputes one from the angles, for a check).
     const QJsonObject q = r.object(*root, "quality", QString());
     const QString qp = QStringLiteral("quality");
-    r.onlyKeys(q, qp, {"ok", "frames", "frames_not_converged", "frames_unstable", "frames_zmp_outside", "frames_over_speed",
+    r.onlyKeys(q, qp, {"ok", "not_converged_at_limit", "frames", "frames_not_converged", "frames_unstable", "frames_zmp_outside", "frames_over_speed",
                        "max_com_error_m", "max_swing_error_m", "min_com_margin_m", "min_zmp_margin_m",
                        "max_joint_step_deg", "max_joint_speed_deg_s", "max_reroot_jump_m", "evaluations", "time_ms"});
     QualityReport& rep = g.quality;
@@ -264,6 +271,15 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     rep.maxRerootJump = r.number(q, "max_reroot_jump_m", qp);
     rep.evaluations = (long long)r.number(q, "evaluations", qp);
     rep.timeMs = r.number(q, "time_ms", qp);
+    rep.limitHits.assign(std::size(kJoints), 0);
+    const QJsonObject limits = q.value(QLatin1String("not_converged_at_limit")).toObject();
+    for (auto it = limits.begin(); r.ok() && it != limits.end(); ++it) {
+        const auto j = std::find_if(std::begin(kJoints), std::end(kJoints), [&](const char* n) { return it.key() == QLatin1String(n); });
+        if (j == std::end(kJoints))
+            r.fail(QStringLiteral("quality.not_converged_at_limit.") + it.key(), it.value(), QStringLiteral("no joint of that name"));
+        else
+            rep.limitHits[size_t(j - std::begin(kJoints))] = r.integer(limits, it.key().toLatin1().constData(), QStringLiteral("quality.not_converged_at_limit"));
+    }
     if (r.ok() && rep.frames != int(g.frames.size()))
         r.fail(QStringLiteral("quality.frames"), q.value(QLatin1String("frames")),
                QStringLiteral("the file holds %1 frames").arg(g.frames.size()));
