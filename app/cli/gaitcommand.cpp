@@ -89,7 +89,7 @@ QString report(const Gait& g)
         if (q.limitHits[j] > 0)
             limited << QStringLiteral("%1 in %2").arg(model->joints()[j].name).arg(q.limitHits[j]);
     if (!limited.isEmpty())
-        t << "limits      joints on a limit in non-converged frames: " << limited.join(QStringLiteral(", ")) << '\n';
+        t << "limits      joints on a limit (within 0.5 deg) in non-converged frames: " << limited.join(QStringLiteral(", ")) << '\n';
     t << QStringLiteral("solver      %1 FK evaluations, %2 ms\n").arg(q.evaluations).arg(q.timeMs, 0, 'f', 1);
     if (g.cancelled)
         t << "result      CANCELLED\n";

@@ -46,7 +46,7 @@ struct QualityReport {
     int framesOverSpeed = 0;        ///< joint speed above GaitParameters::maxJointSpeed
     double maxRerootJump = 0.0;     ///< m, largest point displacement when the chain changed stance foot
     /// Why frames did not converge, as far as the limits tell: per joint (model order), the number of
-    /// non-converged frames in which that joint sits on one of its limits.
+    /// non-converged frames in which that joint is on one of its limits (within 0.5 degrees).
     std::vector<int> limitHits;
     long long evaluations = 0;      ///< forward-kinematics evaluations, all frames
     double timeMs = 0.0;            ///< generation wall time

@@ -29,6 +29,8 @@ PlanInputs planInputs(const RobotDescription& robot, const GaitParameters& p)
 
 namespace {
 
+constexpr double kNearLimit = 0.5 * std::numbers::pi / 180.0;  // what "on a limit" means in the report
+
 int frameCount(const WalkPlan& plan, double rate) { return int(std::floor(plan.duration() * rate + 1e-9)) + 1; }
 
 /// A slight symmetric crouch: the first frame's starting guess and reference.
@@ -119,7 +121,7 @@ void evaluateFrames(const RobotDescription& robot, const GaitParameters& params,
         q.framesNotConverged += f.status != StopReason::Converged;
         if (f.status != StopReason::Converged)
             for (int j = 0; j < f.angles.size(); ++j)
-                q.limitHits[size_t(j)] += f.angles[j] <= lower[j] + 1e-9 || f.angles[j] >= upper[j] - 1e-9;
+                q.limitHits[size_t(j)] += f.angles[j] <= lower[j] + kNearLimit || f.angles[j] >= upper[j] - kNearLimit;
         q.framesUnstable += !f.stable();
         q.framesZmpOutside += f.zmpMargin < 0.0;
         q.evaluations += f.evaluations;
