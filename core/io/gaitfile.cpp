@@ -182,7 +182,7 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     if (QString e = readGaitParameters(*root, fileLabel, g.parameters); !e.isEmpty())
         return {std::nullopt, e};
     if (const QString e = g.parameters.validateFor(g.robot); !e.isEmpty())
-        return {std::nullopt, QStringLiteral("%1: %2").arg(fileLabel, e)};
+        return {std::nullopt, QStringLiteral("%1: %2%3").arg(fileLabel, e.startsWith(QLatin1String("robot.")) ? QString() : QStringLiteral("gait."), e)};
     if (root->contains(QLatin1String("cancelled")) && !root->value(QLatin1String("cancelled")).isBool())
         r.fail(QStringLiteral("cancelled"), root->value(QLatin1String("cancelled")), QStringLiteral("must be true or false"));
     g.cancelled = root->value(QLatin1String("cancelled")).toBool();
@@ -244,8 +244,8 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
         f.angleResidual = r.number(o, "angle_residual_deg", path) * kDeg;
         f.iterations = r.integer(o, "iterations", path);
         f.evaluations = r.integer(o, "evaluations", path);
-        if (r.ok() && (f.iterations < 0 || f.evaluations < 0))
-            r.fail(JsonReader::join(path, QStringLiteral("evaluations")), o.value(QLatin1String("evaluations")), QStringLiteral("must be >= 0"));
+        r.nonNegative(f.iterations, JsonReader::join(path, QStringLiteral("iterations")));
+        r.nonNegative(double(f.evaluations), JsonReader::join(path, QStringLiteral("evaluations")));
         g.frames.push_back(f);
     }
     if (!r.ok())
@@ -269,17 +269,27 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     rep.maxJointStep = r.number(q, "max_joint_step_deg", qp) * kDeg;
     rep.maxJointSpeed = r.number(q, "max_joint_speed_deg_s", qp) * kDeg;
     rep.maxRerootJump = r.number(q, "max_reroot_jump_m", qp);
-    rep.evaluations = (long long)r.number(q, "evaluations", qp);
+    rep.evaluations = r.integer(q, "evaluations", qp);
     rep.timeMs = r.number(q, "time_ms", qp);
     rep.limitHits.assign(std::size(kJoints), 0);
+    if (r.ok() && !q.value(QLatin1String("not_converged_at_limit")).isObject())
+        r.fail(QStringLiteral("quality.not_converged_at_limit"), q.value(QLatin1String("not_converged_at_limit")),
+               QStringLiteral("must be an object of joint names to frame counts"));
     const QJsonObject limits = q.value(QLatin1String("not_converged_at_limit")).toObject();
     for (auto it = limits.begin(); r.ok() && it != limits.end(); ++it) {
         const auto j = std::find_if(std::begin(kJoints), std::end(kJoints), [&](const char* n) { return it.key() == QLatin1String(n); });
         if (j == std::end(kJoints))
             r.fail(QStringLiteral("quality.not_converged_at_limit.") + it.key(), it.value(), QStringLiteral("no joint of that name"));
         else
-            rep.limitHits[size_t(j - std::begin(kJoints))] = r.integer(limits, it.key().toLatin1().constData(), QStringLiteral("quality.not_converged_at_limit"));
+            rep.limitHits[size_t(j - std::begin(kJoints))] = int(r.nonNegative(
+                r.integer(limits, it.key().toLatin1().constData(), QStringLiteral("quality.not_converged_at_limit")),
+                QStringLiteral("quality.not_converged_at_limit.") + it.key()));
     }
+    for (const auto& [key, value] : {std::pair{"frames", rep.frames}, {"frames_not_converged", rep.framesNotConverged},
+                                      {"frames_unstable", rep.framesUnstable}, {"frames_zmp_outside", rep.framesZmpOutside},
+                                      {"frames_over_speed", rep.framesOverSpeed}})
+        r.nonNegative(value, JsonReader::join(qp, QLatin1String(key)));
+    r.nonNegative(double(rep.evaluations), QStringLiteral("quality.evaluations"));
     if (r.ok() && rep.frames != int(g.frames.size()))
         r.fail(QStringLiteral("quality.frames"), q.value(QLatin1String("frames")),
                QStringLiteral("the file holds %1 frames").arg(g.frames.size()));

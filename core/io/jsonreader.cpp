@@ -147,8 +147,13 @@ int JsonReader::integer(const QJsonObject& o, const char* key, const QString& pa
     const double d = number(o, key, path);
     if (!ok())
         return 0;
-    if (d != std::floor(d) || std::abs(d) > 1e9) {
+    if (d != std::floor(d)) {
         fail(join(path, QString::fromLatin1(key)), QString::number(d, 'g', QLocale::FloatingPointShortest), QStringLiteral("must be an integer"));
+        return 0;
+    }
+    if (std::abs(d) > 2147483647.0) {
+        fail(join(path, QString::fromLatin1(key)), QString::number(d, 'g', QLocale::FloatingPointShortest),
+             QStringLiteral("must lie in [-2147483647, 2147483647]"));
         return 0;
     }
     return int(d);
