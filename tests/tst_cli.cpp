@@ -148,8 +148,18 @@ private Q_SLOTS:
         QVERIFY(r.out.contains("result      ok"));
         QVERIFY(QFile::exists(csv) && QFile::exists(csv + QStringLiteral(".quality.json")));
         const QString json = dir.filePath(QStringLiteral("walk.json"));
-        const Run j = cli({QStringLiteral("gait"), QStringLiteral("--rate"), QStringLiteral("50"), QStringLiteral("--out"), json, QStringLiteral("--json")});
+        const QString project = dir.filePath(QStringLiteral("walk.project.json"));
+        const Run j = cli({QStringLiteral("gait"), QStringLiteral("--rate"), QStringLiteral("50"), QStringLiteral("--out"), json,
+                           QStringLiteral("--json"), QStringLiteral("--save-project"), project});
         QCOMPARE(j.code, 0);
+        // The saved project is the one used: generating from it gives the same walk.
+        const QString again = dir.filePath(QStringLiteral("again.json"));
+        QCOMPARE(cli({QStringLiteral("gait"), QStringLiteral("--project"), project, QStringLiteral("--out"), again}).code, 0);
+        QFile a(json), b(again);
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        QJsonObject ja = QJsonDocument::fromJson(a.readAll()).object(), jb = QJsonDocument::fromJson(b.readAll()).object();
+        QCOMPARE(jb.value(QLatin1String("frames")), ja.value(QLatin1String("frames")));
+        QCOMPARE(jb.value(QLatin1String("gait")).toObject().value(QLatin1String("rate")).toDouble(), 50.0);
         const QJsonObject report = QJsonDocument::fromJson(j.out).object();
         QCOMPARE(report.value(QLatin1String("ok")).toBool(), true);
         QCOMPARE(report.value(QLatin1String("frames_not_converged")).toInt(), 0);
@@ -202,7 +212,7 @@ private Q_SLOTS:
         const Run g = cli({QStringLiteral("gait"), QStringLiteral("--help")});
         QCOMPARE(g.code, 0);
         for (const char* option : {"--project", "--robot", "--steps", "--step-length", "--period", "--rate", "--seed", "--out",
-                                   "--lift-height", "--com-height", "--double-support", "--json"})
+                                   "--lift-height", "--com-height", "--double-support", "--json", "--save-project"})
             QVERIFY2(g.out.contains(option), option);
         QCOMPARE(cli({QStringLiteral("--help")}).code, 0);
     }

@@ -125,6 +125,9 @@ int runGait(const QStringList& arguments)
     p.addOptions({
         {QStringLiteral("out"), QStringLiteral("Output file: .csv or .json (required)."), QStringLiteral("FILE")},
         {QStringLiteral("json"), QStringLiteral("Print the quality report as one JSON object.")},
+        {QStringLiteral("save-project"),
+         QStringLiteral("Also write the project as used (with the options above applied) to FILE: a starting point to edit."),
+         QStringLiteral("FILE")},
     });
     if (!parseArguments(p, arguments))
         return ExitConverged;
@@ -135,6 +138,9 @@ int runGait(const QStringList& arguments)
     if (suffix != QLatin1String("csv") && suffix != QLatin1String("json"))
         throw BadInput{QStringLiteral("--out %1: the file must end in .csv or .json").arg(out)};
     const Project pr = projectFrom(p);
+    if (p.isSet(QStringLiteral("save-project")))
+        if (const QString e = saveProjectFile(pr, p.value(QStringLiteral("save-project"))); !e.isEmpty())
+            throw BadInput{e};
     const Gait g = generate(pr);
     if (const QString e = saveGait(g, out); !e.isEmpty())
         throw BadInput{e};
