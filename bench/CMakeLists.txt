@@ -1,5 +1,5 @@
-# Benchmarks (Google Benchmark), not tests: IK-PSO against KDL's numerical IK, and batch FK throughput.
-# Configure with -DGAITSWARM_BUILD_BENCHMARKS=ON; see BENCHMARKS.md for the commands and the figures.
+# Benchmarks (Google Benchmark), not tests: IK-PSO against KDL's numerical IK, batch FK throughput, and the gait engine
+# (whole walks, and its per-frame IK against pagmo2). Configure with -DGAITSWARM_BUILD_BENCHMARKS=ON; see BENCHMARKS.md.
 
 find_package(benchmark REQUIRED)
 # Debian's orocos_kdl config defines variables only (no imported target): orocos_kdl_LIBRARIES is "orocos-kdl",
@@ -17,3 +17,11 @@ endfunction()
 
 gaitswarm_bench(bench_ik)
 gaitswarm_bench(bench_fk)
+
+# The gait engine, and its per-frame IK against pagmo2's particle swarms (Debian libpagmo-dev): pagmo for this
+# binary only.
+# TBB (pagmo's own dependency) only to hold pagmo to one thread, as every other solver here.
+find_package(Pagmo REQUIRED)
+find_package(TBB REQUIRED)
+add_executable(bench_gait bench_gait.cpp)
+target_link_libraries(bench_gait PRIVATE gaitswarm_core benchmark::benchmark Pagmo::pagmo TBB::tbb gaitswarm_warnings)

@@ -86,7 +86,7 @@ void BM_GaitSwarm(benchmark::State& state, bool refine)
     gs::IkGoal goal;
     goal.points.push_back({QStringLiteral("tip"), Eigen::Vector2d::Zero(), 1.0});
     solveAll(state, [&](size_t i, const bench::Target& t) {
-        solver.setSeed(kSolverSeed + i);  // rebuilds the swarm: outside the timed region
+        solver.setSeed(kSolverSeed + i);  // sets the next run's seed (no rebuild since 436608d); not timed
         goal.points[0].target = t.p;
         const auto t0 = Clock::now();
         const gs::IkResult r = solver.solve(goal);
