@@ -119,6 +119,18 @@ private Q_SLOTS:
         QVERIFY(withinLimits(*model, r.angles));
     }
 
+    void aSwarmOfOneStillWorks()
+    {
+        IkSettings s;
+        s.pso.particles = 1;
+        IkSolver solver(twoLink(-90, 135, -150, 150), s);
+        const Eigen::Vector2d target = test::twoLinkTip(L1, L2, 0.4, -1.1);
+        const IkResult r = solver.solve(tipAt(target));
+        QVERIFY2(r.converged(), qPrintable(nameOf(r.status)));
+        QVERIFY((r.achieved.front() - target).norm() <= 1e-6);
+        QVERIFY(std::abs((test::twoLinkTip(L1, L2, r.angles[0], r.angles[1]) - target).norm() - r.residual) < 1e-12);
+    }
+
     void pureSwarmAlsoConverges()
     {
         const auto model = twoLink(-90, 135, -150, 150);

@@ -104,6 +104,45 @@ private Q_SLOTS:
         comparePoint(withServo.pose(Eigen::Vector2d(90 * kDeg, -90 * kDeg)).com(), 0.075, 0.25);
     }
 
+    void chainJacobianMatchesFiniteDifferences()
+    {
+        ChainDescription c = twoLink(1.0, 2.0);
+        c.links.push_back({0.1, 0.5, 0.02, {QStringLiteral("wrist"), -M_PI, M_PI}});
+        c.pointMasses.push_back({QStringLiteral("servo"), QStringLiteral("elbow"), 0.3});
+        c.pointMasses.push_back({QStringLiteral("gripper"), QStringLiteral("tip"), 0.2});
+        const ChainModel m(c);
+        const std::vector<int> points{m.pointIndex(QStringLiteral("tip")), m.pointIndex(QStringLiteral("elbow")),
+                                      m.pointIndex(QStringLiteral("wrist")), m.comIndex(), m.pointIndex(QStringLiteral("base"))};
+        const std::vector<int> angles{0, 1, 2};
+        std::mt19937_64 rng(3);
+        std::uniform_real_distribution<double> u(-2.0, 2.0);
+        for (int trial = 0; trial < 20; ++trial) {
+            const Eigen::Vector3d q(u(rng), u(rng), u(rng));
+            BatchWorkspace ws;
+            m.prepare(ws, 1);
+            m.evaluate(q, ws);
+            Eigen::MatrixXd J(2 * points.size() + angles.size(), 3);
+            QVERIFY(m.jacobian(ws, 0, points, angles, J));
+            const double h = 1e-6;
+            for (int i = 0; i < 3; ++i) {
+                Eigen::Vector3d qp = q, qm = q;
+                qp[i] += h;
+                qm[i] -= h;
+                const auto a = m.pose(qp), b = m.pose(qm);
+                int r = 0;
+                for (int k : points) {
+                    const Eigen::Vector2d d = (a.points[size_t(k)] - b.points[size_t(k)]) / (2 * h);
+                    QVERIFY2((J.block(r, i, 2, 1) - d).norm() < 1e-8, qPrintable(QStringLiteral("point row %1, joint %2").arg(k).arg(i)));
+                    r += 2;
+                }
+                for (int k : angles) {
+                    QVERIFY(std::abs(J(r, i) - (a.angles[size_t(k)] - b.angles[size_t(k)]) / (2 * h)) < 1e-8);
+                    ++r;
+                }
+            }
+        }
+    }
+
     void batchEqualsOneByOne()
     {
         const BipedModel m(kitBiped(), Side::Right, {0.2, 0.0});

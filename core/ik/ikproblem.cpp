@@ -18,6 +18,7 @@ IkProblem::IkProblem(std::shared_ptr<const KinematicModel> model, int particles)
     m_model->prepare(m_wsJac, 2 * m_model->dof());
     m_model->prepare(m_ws1, 1);
     m_last = &m_ws1;
+    m_lastSingle.resize(m_model->dof());
 }
 
 QString IkProblem::setGoal(const IkGoal& goal)
@@ -86,7 +87,7 @@ bool IkProblem::periodic(int joint) const
 
 BatchWorkspace& IkProblem::workspaceFor(Eigen::Index cols)
 {
-    for (BatchWorkspace* ws : {&m_ws, &m_wsJac, &m_ws1})
+    for (BatchWorkspace* ws : {&m_ws1, &m_ws, &m_wsJac})  // single poses always land in m_ws1
         if (ws->particles() == cols)
             return *ws;
     m_model->prepare(m_wsOther, int(cols));  // an unusual batch size: allocates, once per size
@@ -99,6 +100,10 @@ void IkProblem::evaluateModel(const Eigen::Ref<const Eigen::MatrixXd>& positions
     m_model->evaluate(positions, ws);
     m_evalCount += positions.cols();
     m_last = &ws;
+    if (&ws == &m_ws1) {
+        m_lastSingle = positions.col(0);
+        m_lastSingleValid = true;
+    }
 }
 
 void IkProblem::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions, Eigen::Ref<Eigen::VectorXd> fitness)
@@ -167,6 +172,20 @@ std::pair<double, double> IkProblem::residuals(const Eigen::Ref<const Eigen::Vec
     for (size_t i = 0; i < m_angleRows.size(); ++i)
         ang = std::max(ang, std::abs(wrapAngle(ws.angles(m_angleRows[i], 0) - m_goal.angles[i].targetRad)));
     return {dist, ang};
+}
+
+bool IkProblem::residualJacobian(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> J)
+{
+    if (!m_lastSingleValid || m_lastSingle != x)
+        evaluateModel(x);
+    if (!m_model->jacobian(m_ws1, 0, m_pointRows, m_angleRows, J))
+        return false;
+    int k = 0;
+    for (size_t i = 0; i < m_pointRows.size(); ++i, k += 2)
+        J.middleRows(k, 2) *= std::sqrt(m_goal.points[i].weight);
+    for (size_t i = 0; i < m_angleRows.size(); ++i, ++k)
+        J.row(k) *= std::sqrt(m_goal.angles[i].weight);
+    return true;
 }
 
 std::pair<double, double> IkProblem::residualsFromVector(const Eigen::Ref<const Eigen::VectorXd>& r) const

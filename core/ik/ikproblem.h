@@ -47,6 +47,9 @@ public:
 
     /// Largest point distance (m) and largest angle error (rad) of one pose.
     std::pair<double, double> residuals(const Eigen::Ref<const Eigen::VectorXd>& x);
+    /// The analytic Jacobian of residualsOf() at the single pose `x` (rows scaled by the weights), when the model
+    /// has one; false otherwise. Re-evaluates `x` only if it was not the last single pose evaluated.
+    bool residualJacobian(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> J);
     /// Largest point distance and angle error from a residual vector of residualsOf() (no evaluation).
     std::pair<double, double> residualsFromVector(const Eigen::Ref<const Eigen::VectorXd>& r) const;
     bool hasPull() const { return m_goal.referenceWeight > 0.0; }
@@ -74,6 +77,8 @@ private:
     BatchWorkspace m_ws, m_wsJac, m_ws1, m_wsOther;
     BatchWorkspace* m_last = nullptr;
     Eigen::VectorXd m_fit1 = Eigen::VectorXd(1);
+    Eigen::VectorXd m_lastSingle;  ///< the pose in m_ws1
+    bool m_lastSingleValid = false;
     IkGoal m_goal;
     std::vector<int> m_pointRows, m_angleRows;
     int m_residualSize = 0;

@@ -40,6 +40,9 @@ double Refiner::costAt(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Ei
 
 void Refiner::jacobian(const Eigen::Ref<const Eigen::VectorXd>& x)
 {
+    if (m_problem.residualJacobian(x, m_J))
+        return;
+    // No analytic form: central differences, all 2 n perturbed poses in one batch.
     for (int j = 0; j < m_n; ++j) {
         m_cols.col(2 * j) = x;
         m_cols.col(2 * j + 1) = x;

@@ -62,4 +62,50 @@ void ChainModel::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorks
     ws.angles.topRows(n) = ws.absAngle.topRows(n);
 }
 
+bool ChainModel::jacobian(const BatchWorkspace& ws, int col, const std::vector<int>& pointRows,
+                          const std::vector<int>& angleRows, Eigen::Ref<Eigen::MatrixXd> J) const
+{
+    const int n = dof();
+    const int comRow = n + 2;
+    // Joint i sits at row i + 1; the point at row k (base 0, joints 1..n, tip n + 1) moves with joints 0..k-2.
+    const auto jointX = [&](int i) { return ws.px(i + 1, col); };
+    const auto jointY = [&](int i) { return ws.py(i + 1, col); };
+    int r = 0;
+    for (const int k : pointRows) {
+        for (int i = 0; i < n; ++i) {
+            double dx = 0.0, dy = 0.0;
+            if (k == comRow) {
+                if (m_totalMass > 0.0) {
+                    for (int l = i; l < n; ++l) {  // links at and after joint i
+                        const ChainLink& link = m_desc.links[size_t(l)];
+                        const double cx = ws.px(l + 1, col) + link.comOffset * ws.cosA(l, col);
+                        const double cy = ws.py(l + 1, col) + link.comOffset * ws.sinA(l, col);
+                        dx -= link.mass * (cy - jointY(i));
+                        dy += link.mass * (cx - jointX(i));
+                    }
+                    for (const auto& [row, mass] : m_extraMasses)
+                        if (i <= row - 2) {
+                            dx -= mass * (ws.py(row, col) - jointY(i));
+                            dy += mass * (ws.px(row, col) - jointX(i));
+                        }
+                    dx /= m_totalMass;
+                    dy /= m_totalMass;
+                }
+            } else if (i <= k - 2) {
+                dx = -(ws.py(k, col) - jointY(i));
+                dy = ws.px(k, col) - jointX(i);
+            }
+            J(r, i) = dx;
+            J(r + 1, i) = dy;
+        }
+        r += 2;
+    }
+    for (const int a : angleRows) {  // "<joint j>_abs" is row j: q_0 + ... + q_j
+        for (int i = 0; i < n; ++i)
+            J(r, i) = i <= a ? 1.0 : 0.0;
+        ++r;
+    }
+    return true;
+}
+
 }  // namespace gs

@@ -52,6 +52,16 @@ public:
     /// `ws` must have been prepared for P particles. Allocates nothing.
     virtual void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorkspace& ws) const = 0;
 
+    /// Analytic derivatives at the pose evaluated into column `col` of `ws`: for each of `pointRows` two rows of `J`
+    /// (d x / dq, d y / dq), then for each of `angleRows` one row (d angle / dq); J is (2 points + angles) x dof.
+    /// Returns false when the model has no analytic form (callers then differentiate numerically).
+    /// Allocates nothing.
+    virtual bool jacobian(const BatchWorkspace& /*ws*/, int /*col*/, const std::vector<int>& /*pointRows*/,
+                          const std::vector<int>& /*angleRows*/, Eigen::Ref<Eigen::MatrixXd> /*J*/) const
+    {
+        return false;
+    }
+
     /// Convenience for one pose (allocates a workspace; not for hot loops).
     struct Pose {
         std::vector<Eigen::Vector2d> points;  ///< in pointNames() order
