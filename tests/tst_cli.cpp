@@ -94,6 +94,15 @@ private Q_SLOTS:
         const Run text = cli({QStringLiteral("solve"), QStringLiteral("--target"), QStringLiteral("0.04,0.01")});
         QCOMPARE(text.code, 0);
         QVERIFY(text.out.contains("status      converged"));
+        // Angle goals: the swing sole level and the torso upright, as well as the foot on target.
+        const Run level = cli({QStringLiteral("solve"), QStringLiteral("--target"), QStringLiteral("0.04,0.01"), QStringLiteral("--angle"),
+                               QStringLiteral("swing_sole=0"), QStringLiteral("--angle"), QStringLiteral("torso_pitch=-5"), QStringLiteral("--json")});
+        QVERIFY2(level.code == 0, level.err.constData());
+        const QJsonObject lo = json(level);
+        QVERIFY(lo.value(QLatin1String("angle_residual_deg")).toDouble() <= 1e-4 * 180 / M_PI);
+        const Run badAngle = cli({QStringLiteral("solve"), QStringLiteral("--target"), QStringLiteral("0.04,0.01"), QStringLiteral("--angle"), QStringLiteral("nose=3")});
+        QCOMPARE(badAngle.code, 2);
+        QVERIFY2(badAngle.err.contains("unknown angle \"nose\""), badAngle.err.constData());
         const Run demo = cli({QStringLiteral("demo")});
         QVERIFY2(demo.code == 0, demo.out.constData());
     }
@@ -206,7 +215,7 @@ private Q_SLOTS:
         QCOMPARE(r.code, 0);
         for (const char* option : {"--robot", "--point", "--target", "--com", "--stance", "--particles", "--iterations",
                                    "--inertia", "--c1", "--c2", "--vmax", "--topology", "--neighbours", "--bounds",
-                                   "--tolerance", "--stall", "--restarts", "--time-budget", "--no-refine", "--seed", "--json"})
+                                   "--tolerance", "--stall", "--restarts", "--time-budget", "--no-refine", "--seed", "--angle", "--json"})
             QVERIFY2(r.out.contains(option), option);
         QVERIFY(r.out.contains("Exit codes"));
         const Run g = cli({QStringLiteral("gait"), QStringLiteral("--help")});

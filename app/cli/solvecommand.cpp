@@ -52,6 +52,10 @@ int runSolve(const QStringList& arguments)
         {QStringLiteral("com"), QStringLiteral("Target of the centre of mass, metres (eq. 15); with or without --target."), QStringLiteral("X,Y")},
         {QStringLiteral("stance"), QStringLiteral("Biped: the stance foot, left (default) or right; its sole is at x = 0."),
          QStringLiteral("SIDE"), QStringLiteral("left")},
+        {QStringLiteral("angle"),
+         QStringLiteral("An angle goal, NAME=DEG, repeatable: e.g. torso_pitch=0 or swing_sole=0 for a biped, "
+                        "<joint>_abs for a chain link's absolute direction."),
+         QStringLiteral("NAME=DEG")},
         {QStringLiteral("json"), QStringLiteral("Print one JSON object instead of text.")},
     });
     addPsoOptions(p);
@@ -77,6 +81,12 @@ int runSolve(const QStringList& arguments)
     }
     if (p.isSet(QStringLiteral("com")))
         goal.points.push_back({QStringLiteral("com"), parsePoint(QStringLiteral("com"), p.value(QStringLiteral("com")))});
+    for (const QString& a : p.values(QStringLiteral("angle"))) {
+        const qsizetype eq = a.indexOf(u'=');
+        if (eq <= 0)
+            throw BadInput{QStringLiteral("--angle %1: expected NAME=DEG, e.g. torso_pitch=0").arg(a)};
+        goal.angles.push_back({a.left(eq), parseNumber(QStringLiteral("angle"), a.mid(eq + 1)) * std::numbers::pi / 180.0});
+    }
     if (goal.points.empty())
         throw BadInput{QStringLiteral("nothing to solve: give --target X,Y (and --point NAME) or --com X,Y")};
 
@@ -111,6 +121,7 @@ int runSolve(const QStringList& arguments)
             {QStringLiteral("joints"), names},
             {QStringLiteral("angles_deg"), angles},
             {QStringLiteral("com"), toJson(r.com)},
+            {QStringLiteral("angle_residual_deg"), r.angleResidual * 180.0 / std::numbers::pi},
             {QStringLiteral("fitness"), r.fitness},
             {QStringLiteral("iterations"), r.iterations},
             {QStringLiteral("evaluations"), double(r.evaluations)},
@@ -130,6 +141,10 @@ int runSolve(const QStringList& arguments)
                          .arg(goal.points[k].target.x(), 0, 'f', 6).arg(goal.points[k].target.y(), 0, 'f', 6)
                          .arg(r.achieved[k].x(), 0, 'f', 6).arg(r.achieved[k].y(), 0, 'f', 6)
                          .arg((r.achieved[k] - goal.points[k].target).norm(), 0, 'g', 3);
+        for (size_t k = 0; k < goal.angles.size(); ++k)
+            out() << QStringLiteral("%1  target %2 deg, achieved %3 deg\n")
+                         .arg(goal.angles[k].angle, -10).arg(formatDeg(goal.angles[k].targetRad))
+                         .arg(formatDeg(r.achievedAngles[k]));
         out() << "angles_deg ";
         for (int i = 0; i < model->dof(); ++i)
             out() << ' ' << model->joints()[size_t(i)].name << '=' << formatDeg(r.angles[i]);
