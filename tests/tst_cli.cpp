@@ -122,6 +122,8 @@ private Q_SLOTS:
         QTest::addRow("negative tolerance") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--tolerance"), QStringLiteral("-1")} << "pso.tolerance_m = -1";
         QTest::addRow("missing robot file") << QStringList{s, QStringLiteral("--robot"), QStringLiteral("/no/robot.json"), QStringLiteral("--target"), QStringLiteral("0.1,0.1")} << "/no/robot.json: cannot read";
         QTest::addRow("unknown command") << QStringList{QStringLiteral("fly")} << "unknown command \"fly\"";
+        QTest::addRow("seed beyond 2^53") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--seed"), QStringLiteral("18014398509481985")} << "--seed 18014398509481985: must lie in [0, 9007199254740992]";
+        QTest::addRow("target far away") << QStringList{s, QStringLiteral("--target"), QStringLiteral("1e200,0")} << "must lie within 1000 m";
         QTest::addRow("unknown option") << QStringList{s, QStringLiteral("--targte"), QStringLiteral("0.1,0.1")} << "Unknown option 'targte'";
         QTest::addRow("option without value") << QStringList{s, QStringLiteral("--target")} << "Missing value after '--target'";
     }
@@ -133,6 +135,34 @@ private Q_SLOTS:
         QCOMPARE(r.code, 2);
         QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
         QVERIFY(r.out.isEmpty());
+    }
+
+    void angleOnlyGoal()
+    {
+        const Run r = cli({QStringLiteral("solve"), QStringLiteral("--robot"), kArm, QStringLiteral("--angle"), QStringLiteral("elbow_abs=30"),
+                           QStringLiteral("--json")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QJsonObject o = json(r);
+        QVERIFY(o.value(QLatin1String("point")).isNull());
+        const QJsonArray a = o.value(QLatin1String("angles_deg")).toArray();
+        QVERIFY(std::abs(a[0].toDouble() + a[1].toDouble() - 30.0) <= 1e-4 * 180 / M_PI);  // elbow_abs = q1 + q2
+    }
+
+    void masslessRobotExitsTwo()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("massless.json"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"format":"gaitswarm-robot","version":1,"name":"ghost","type":"biped",
+            "torso":{"length":0.12,"mass":0,"com":0.05},"thigh":{"length":0.075,"mass":0,"com":0.03},
+            "shank":{"length":0.075,"mass":0,"com":0.04},
+            "foot":{"ankle_height":0.033,"heel":0.035,"toe":0.065,"mass":0,"com":[0.01,0.01]},
+            "joints":{"hip":{"min_deg":-60,"max_deg":90},"knee":{"min_deg":-130,"max_deg":0},"ankle":{"min_deg":-60,"max_deg":60}}})");
+        f.close();
+        const Run r = cli({QStringLiteral("gait"), QStringLiteral("--robot"), path, QStringLiteral("--out"), dir.filePath(QStringLiteral("g.csv"))});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("robot.mass = 0"), r.err.constData());
     }
 
     void badRobotFileNamesFileAndPath()

@@ -105,6 +105,8 @@ private Q_SLOTS:
         QTest::addRow("short and quick") << 0.3 << 0.3 << 0.16 << 0.05;
         QTest::addRow("mostly double support") << 0.8 << 0.8 << 0.145 << 0.04;
         QTest::addRow("walking backward") << 0.8 << 0.2 << 0.145 << -0.03;
+        QTest::addRow("single support 50 Tc") << 2.0 << 0.2 << 0.01 << 0.04;  // the initial-value form lost metres here
+        QTest::addRow("single support 980 Tc") << 10.0 << 0.02 << 0.0102 << 0.04;  // cosh overflowed: NaN
     }
     void comReferenceStaysOverTheFeetForAnyTiming()
     {
@@ -122,15 +124,19 @@ private Q_SLOTS:
         in.steps = 5;
         const WalkPlan plan(in);
         const double lo = std::min(0.0, 4 * step), hi = std::max(0.0, 4 * step);
-        double previousV = 0.0;
         for (int i = 0; i <= 20000; ++i) {
             const double t = plan.duration() * i / 20000;
             const lipm::State s = plan.comX(t);
+            QVERIFY2(std::isfinite(s.x) && std::isfinite(s.v) && std::isfinite(s.a), qPrintable(QString::number(t)));
             QVERIFY2(s.x >= lo - 0.25 * std::abs(step) && s.x <= hi + 0.25 * std::abs(step),
                      qPrintable(QStringLiteral("COM x %1 at %2 s").arg(s.x).arg(t)));
-            if (i > 0)
-                QVERIFY2(std::abs(s.v - previousV) < 0.01, qPrintable(QStringLiteral("velocity jump at %1 s").arg(t)));
-            previousV = s.v;
+        }
+        for (const PhaseSpan& ph : plan.phases()) {  // continuity where the segments meet
+            if (ph.t1 >= plan.duration())
+                continue;
+            const lipm::State a = plan.comX(ph.t1 - 1e-10), b = plan.comX(ph.t1 + 1e-10);
+            QVERIFY2(std::abs(a.x - b.x) < 1e-9 && std::abs(a.v - b.v) < 1e-6,
+                     qPrintable(QStringLiteral("jump at %1 s: v %2 vs %3").arg(ph.t1).arg(a.v).arg(b.v)));
         }
         // In single support the COM passes over the stance foot (it enters behind and leaves ahead).
         for (const PhaseSpan& ph : plan.phases())
@@ -322,6 +328,16 @@ private Q_SLOTS:
         const GaitOutcome o = generateGait(p.robot, p.gait, c);
         QVERIFY(o.gait && o.gait->cancelled);
         QCOMPARE(o.gait->frames.size(), size_t(10));
+    }
+
+    void aMasslessRobotIsRefusedNotCrashed()
+    {
+        Project p = defaultProject();
+        BipedDescription& b = p.robot.biped;
+        b.torso.mass = b.thigh.mass = b.shank.mass = b.foot.mass = 0.0;
+        const GaitOutcome o = generateGait(p.robot, p.gait);
+        QVERIFY(!o.gait);
+        QVERIFY2(o.error.contains(QLatin1String("robot.mass = 0")), qPrintable(o.error));
     }
 
     void rejectsBadParameters_data()

@@ -84,6 +84,17 @@ private Q_SLOTS:
         QVERIFY(std::abs(again.minComMargin - b.quality.minComMargin) < 1e-12);
     }
 
+    void largeCountsRoundTrip()
+    {
+        Gait g = shortGait();
+        g.frames[0].evaluations = 3000000000LL;  // past 2^31: a long, hard run
+        g.quality.evaluations += 3000000000LL;
+        const GaitLoad l = parseGaitJson(QJsonDocument(gaitToJson(g)).toJson(), QStringLiteral("big.json"));
+        QVERIFY2(l.gait, qPrintable(l.error));
+        QCOMPARE(l.gait->frames[0].evaluations, 3000000000LL);
+        QCOMPARE(l.gait->quality.evaluations, g.quality.evaluations);
+    }
+
     void flaggedGaitRoundTrips()
     {
         Project p = defaultProject();

@@ -34,7 +34,7 @@ void addPsoOptions(QCommandLineParser& p)
         {QStringLiteral("restarts"), QStringLiteral("On a stall, scatter the swarm anew (keeping its best) up to N times before giving up (default 4)."), QStringLiteral("N")},
         {QStringLiteral("time-budget"), QStringLiteral("Stop after this wall time, milliseconds (default: none)."), QStringLiteral("MS")},
         {QStringLiteral("no-refine"), QStringLiteral("Pure PSO: no damped-least-squares refinement of the swarm's best.")},
-        {QStringLiteral("seed"), QStringLiteral("Random seed (default 1); the same seed gives the same result."), QStringLiteral("N")},
+        {QStringLiteral("seed"), QStringLiteral("Random seed, 0..2^53 (default 1); the same seed gives the same result."), QStringLiteral("N")},
     });
 }
 
@@ -79,6 +79,8 @@ Eigen::Vector2d parsePoint(const QString& option, const QString& text)
     const Eigen::Vector2d v(parts[0].trimmed().toDouble(&okX), parts[1].trimmed().toDouble(&okY));
     if (!okX || !okY || !v.allFinite())
         throw BadInput{QStringLiteral("--%1 %2: not a finite number pair X,Y (metres)").arg(option, text)};
+    if (v.cwiseAbs().maxCoeff() > 1000.0)
+        throw BadInput{QStringLiteral("--%1 %2: must lie within 1000 m of the origin").arg(option, text)};
     return v;
 }
 
@@ -142,7 +144,7 @@ IkSettings ikSettingsFrom(const QCommandLineParser& p, IkSettings s)
     if (has("no-refine"))
         s.refine = false;
     if (has("seed"))
-        s.pso.seed = std::uint64_t(parseInteger(QStringLiteral("seed"), val("seed"), 0, std::numeric_limits<long long>::max()));
+        s.pso.seed = std::uint64_t(parseInteger(QStringLiteral("seed"), val("seed"), 0, 9007199254740992LL));  // 2^53: JSON-exact
     if (const QString e = s.validate(); !e.isEmpty())
         throw BadInput{e};
     return s;

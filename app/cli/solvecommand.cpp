@@ -87,16 +87,16 @@ int runSolve(const QStringList& arguments)
             throw BadInput{QStringLiteral("--angle %1: expected NAME=DEG, e.g. torso_pitch=0").arg(a)};
         goal.angles.push_back({a.left(eq), parseNumber(QStringLiteral("angle"), a.mid(eq + 1)) * std::numbers::pi / 180.0});
     }
-    if (goal.points.empty())
-        throw BadInput{QStringLiteral("nothing to solve: give --target X,Y (and --point NAME) or --com X,Y")};
+    if (goal.points.empty() && goal.angles.empty())
+        throw BadInput{QStringLiteral("nothing to solve: give --target X,Y (and --point NAME), --com X,Y or --angle NAME=DEG")};
 
     IkSolver solver(model, settings);
     const IkResult r = solver.solve(goal);
     if (r.status == StopReason::InvalidInput)
         throw BadInput{r.message};
 
-    const PointTarget& first = goal.points.front();
-    const double firstResidual = (r.achieved.front() - first.target).norm();
+    // The first point goal is the one the flat keys describe; an angle-only goal has none (JSON null).
+    const bool hasPoint = !goal.points.empty();
     if (p.isSet(QStringLiteral("json"))) {
         QJsonArray angles, names;
         for (int i = 0; i < model->dof(); ++i) {
@@ -112,11 +112,10 @@ int runSolve(const QStringList& arguments)
         const QJsonObject o{
             {QStringLiteral("status"), nameOf(r.status)},
             {QStringLiteral("robot"), robot.name},
-            {QStringLiteral("point_name"), first.point},
-            {QStringLiteral("point"), toJson(r.achieved.front())},
-            {QStringLiteral("target"), toJson(first.target)},
+            {QStringLiteral("point_name"), hasPoint ? QJsonValue(goal.points.front().point) : QJsonValue()},
+            {QStringLiteral("point"), hasPoint ? QJsonValue(toJson(r.achieved.front())) : QJsonValue()},
+            {QStringLiteral("target"), hasPoint ? QJsonValue(toJson(goal.points.front().target)) : QJsonValue()},
             {QStringLiteral("residual_m"), r.residual},
-            {QStringLiteral("point_residual_m"), firstResidual},
             {QStringLiteral("goals"), goals},
             {QStringLiteral("joints"), names},
             {QStringLiteral("angles_deg"), angles},

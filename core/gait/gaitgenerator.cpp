@@ -81,13 +81,17 @@ void evaluateFrames(const RobotDescription& robot, const GaitParameters& params,
     std::vector<Eigen::Vector2d> stanceAnkle(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         GaitFrame& f = frames[size_t(i)];
+        if (f.angles.size() != model0->dof() || !f.angles.allFinite()) {  // never posed: report, never evaluate
+            f.angles = Eigen::VectorXd::Constant(model0->dof(), std::nan(""));
+            f.status = StopReason::InvalidInput;
+        }
         const PhaseSpan& ph = plan.phaseAt(f.time);
         f.phase = ph.phase;
         f.step = ph.step;
         f.stance = ph.stance;
         f.stanceX = ph.stanceX;
         const BipedModel model(robot.biped, ph.stance, {ph.stanceX, 0.0});
-        const auto pose = model.pose(f.angles);
+        const auto pose = model.pose(f.angles.allFinite() ? f.angles : Eigen::VectorXd::Zero(model0->dof()));
         f.com = pose.com();
         f.swing = pose.point(model, QStringLiteral("swing_foot"));
         stanceAnkle[size_t(i)] = pose.point(model, QStringLiteral("stance_ankle"));
@@ -189,6 +193,10 @@ GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& pa
         if (r.status == StopReason::Cancelled) {
             gait.cancelled = true;
             break;
+        }
+        if (r.status == StopReason::InvalidInput) {  // a defect of the plan, not a hard frame: stop and say so
+            out.error = QStringLiteral("frame at t = %1 s cannot be posed: %2").arg(t).arg(r.message);
+            return out;
         }
         GaitFrame f;
         f.time = t;

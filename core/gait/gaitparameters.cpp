@@ -61,7 +61,11 @@ QString GaitParameters::validateFor(const RobotDescription& robot) const
         return e;
     if (robot.type != RobotType::Biped)
         return QStringLiteral("robot.type = \"chain\": gaits need a biped (robot \"%1\")").arg(robot.name);
-    const auto standing = makeModel(robot)->pose(Eigen::VectorXd::Zero(BipedModel::kDof)).com().y();
+    const auto model = makeModel(robot);
+    if (!(model->totalMass() > 0.0))
+        return QStringLiteral("robot.mass = 0: a gait follows the centre of mass, so the robot needs mass (robot \"%1\")")
+            .arg(robot.name);
+    const auto standing = model->pose(Eigen::VectorXd::Zero(BipedModel::kDof)).com().y();
     if (comHeight >= standing)
         return QStringLiteral("com_height = %1: must be below the robot's standing COM height (%2 m), the most "
                               "the legs can reach")

@@ -33,6 +33,24 @@ inline double velocityToReach(double x0, double x1, double p, double Tc, double 
     return ((x1 - p) - (x0 - p) * std::cosh(T / Tc)) / (Tc * std::sinh(T / Tc));
 }
 
+/// sinh(a) / sinh(b) and cosh(a) / sinh(b) for 0 <= a <= b, b > 0, without overflow (single supports may last
+/// hundreds of time constants).
+inline double sinhRatio(double a, double b) { return -std::expm1(-2 * a) / -std::expm1(-2 * b) * std::exp(a - b); }
+inline double coshOverSinh(double a, double b) { return (1 + std::exp(-2 * a)) / -std::expm1(-2 * b) * std::exp(a - b); }
+
+/// The motion from x0 (at t = 0) to x1 (at t = T) about the pivot p, in the boundary-value form
+///   x(t) = p + [(x0 - p) sinh((T - t)/Tc) + (x1 - p) sinh(t/Tc)] / sinh(T/Tc),
+/// which stays exact where the initial-value form cancels two numbers of size e^(T/Tc).
+inline State between(double x0, double x1, double p, double Tc, double T, double t)
+{
+    const double u = T / Tc, s = t / Tc, r = (T - t) / Tc;
+    State st;
+    st.x = p + (x0 - p) * sinhRatio(r, u) + (x1 - p) * sinhRatio(s, u);
+    st.v = (-(x0 - p) * coshOverSinh(r, u) + (x1 - p) * coshOverSinh(s, u)) / Tc;
+    st.a = (st.x - p) / (Tc * Tc);
+    return st;
+}
+
 /// Cart-table ZMP.
 inline double zmp(double x, double a, double zc, double g) { return x - zc / g * a; }
 

@@ -57,16 +57,17 @@ WalkPlan::WalkPlan(const PlanInputs& in)
     // primitive's boundary speed v(a) = a (1 + C) / (Tc S) (C, S = cosh, sinh of Tss / Tc), the double support
     // carries v(a) Tds, so g = 2a + v(a) Tds gives a in closed form; 0 <= a < g / 2 for any timing. The walk
     // starts from rest over the first stance foot and the closing step ends over the last.
-    const double C = std::cosh(tss / m_tc), S = std::sinh(tss / m_tc);
-    const auto share = [&](double gap) { return gap / (2.0 + (1.0 + C) * tds / (m_tc * S)); };
+    // (1 + C) / S = coth(Tss / (2 Tc)): finite for any timing.
+    const double cothHalf = 1.0 / std::tanh(tss / (2.0 * m_tc));
+    const auto share = [&](double gap) { return gap / (2.0 + cothHalf * tds / m_tc); };
     const auto count = static_cast<size_t>(N);
     std::vector<double> xs(count), xe(count), vs(count), ve(count);
     for (size_t k = 0; k < count; ++k) {
         const double p = steps[k].p;
         xs[k] = k == 0 ? p : p - share(p - steps[k - 1].p);
         xe[k] = k + 1 == count ? p : p + share(steps[k + 1].p - p);
-        vs[k] = lipm::velocityToReach(xs[k], xe[k], p, m_tc, tss);
-        ve[k] = lipm::evolve(xs[k], vs[k], p, m_tc, tss).v;
+        vs[k] = lipm::between(xs[k], xe[k], p, m_tc, tss, 0.0).v;
+        ve[k] = lipm::between(xs[k], xe[k], p, m_tc, tss, tss).v;
     }
 
     // The timeline.
@@ -130,7 +131,7 @@ lipm::State WalkPlan::comX(double t) const
     const double s = std::clamp(t, p.t0, p.t1) - p.t0;
     if (p.phase == GaitPhase::DoubleSupport)
         return hermite(p.x0, p.v0, p.x1, p.v1, p.t1 - p.t0, s);
-    return lipm::evolve(p.x0, p.v0, p.stanceX, m_tc, s);
+    return lipm::between(p.x0, p.x1, p.stanceX, m_tc, p.t1 - p.t0, s);
 }
 
 double WalkPlan::zmp(double t) const

@@ -243,7 +243,7 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
         f.residual = r.number(o, "residual_m", path);
         f.angleResidual = r.number(o, "angle_residual_deg", path) * kDeg;
         f.iterations = r.integer(o, "iterations", path);
-        f.evaluations = r.integer(o, "evaluations", path);
+        f.evaluations = r.integer64(o, "evaluations", path);
         r.nonNegative(f.iterations, JsonReader::join(path, QStringLiteral("iterations")));
         r.nonNegative(double(f.evaluations), JsonReader::join(path, QStringLiteral("evaluations")));
         g.frames.push_back(f);
@@ -269,7 +269,7 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     rep.maxJointStep = r.number(q, "max_joint_step_deg", qp) * kDeg;
     rep.maxJointSpeed = r.number(q, "max_joint_speed_deg_s", qp) * kDeg;
     rep.maxRerootJump = r.number(q, "max_reroot_jump_m", qp);
-    rep.evaluations = r.integer(q, "evaluations", qp);
+    rep.evaluations = r.integer64(q, "evaluations", qp);
     rep.timeMs = r.number(q, "time_ms", qp);
     rep.limitHits.assign(std::size(kJoints), 0);
     if (r.ok() && !q.value(QLatin1String("not_converged_at_limit")).isObject())

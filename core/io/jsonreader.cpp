@@ -159,6 +159,19 @@ int JsonReader::integer(const QJsonObject& o, const char* key, const QString& pa
     return int(d);
 }
 
+long long JsonReader::integer64(const QJsonObject& o, const char* key, const QString& path)
+{
+    const double d = number(o, key, path);
+    if (!ok())
+        return 0;
+    if (d != std::floor(d) || std::abs(d) > 9007199254740992.0) {
+        fail(join(path, QString::fromLatin1(key)), QString::number(d, 'g', QLocale::FloatingPointShortest),
+             QStringLiteral("must be an integer of at most 2^53 in magnitude"));
+        return 0;
+    }
+    return (long long)d;
+}
+
 double JsonReader::positive(double v, const QString& path)
 {
     if (ok() && !(v > 0.0))

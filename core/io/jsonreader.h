@@ -43,6 +43,8 @@ public:
     double number(const QJsonObject& o, const char* key, const QString& path);
     std::optional<double> optionalNumber(const QJsonObject& o, const char* key, const QString& path);
     int integer(const QJsonObject& o, const char* key, const QString& path);
+    /// An integer up to 2^53 in magnitude (what a JSON number holds exactly), for counts.
+    long long integer64(const QJsonObject& o, const char* key, const QString& path);
     double numberAt(const QJsonValue& v, const QString& path);
 
     double positive(double v, const QString& path);

@@ -346,7 +346,8 @@ PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::Ve
         done = satisfied();
         observe(done);
     }
-    recallArchive();
+    if (!done)  // a satisfied best stays: an archived one may score lower yet miss the goal
+        recallArchive();
     if (control.onSnapshot && !done)
         control.onSnapshot(snapshot());
     r.reason = reason;
