@@ -20,8 +20,8 @@ add_library(gaitswarm_warnings INTERFACE)
 target_compile_options(gaitswarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)
-add_subdirectory(app)
 add_subdirectory(widgets)
+add_subdirectory(app)
 
 if(GAITSWARM_BUILD_TESTS)
   enable_testing()

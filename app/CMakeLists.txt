@@ -8,3 +8,7 @@ qt_add_executable(gaitswarm-cli
 target_include_directories(gaitswarm-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaitswarm-cli PRIVATE gaitswarm_core gaitswarm_warnings)
 target_compile_definitions(gaitswarm-cli PRIVATE GAITSWARM_VERSION="${PROJECT_VERSION}")
+
+# gaitswarm-render: a walk drawn to a PNG (Qt Gui, offscreen), until the designer window exists.
+qt_add_executable(gaitswarm-render render/main.cpp)
+target_link_libraries(gaitswarm-render PRIVATE gaitswarm_widgets gaitswarm_warnings)

@@ -26,3 +26,8 @@ target_compile_definitions(tst_cli PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gaitswar
 add_test(NAME core_has_no_gui
          COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_no_gui.cmake)
 set_tests_properties(core_has_no_gui PROPERTIES LABELS fast)
+
+# The renderer links the widgets library (Qt Gui), so its suite does too.
+gaitswarm_test(tst_render LABEL fast LIBS gaitswarm_widgets)
+add_dependencies(tst_render gaitswarm-render)
+target_compile_definitions(tst_render PRIVATE GAITSWARM_RENDER="$<TARGET_FILE:gaitswarm-render>")
