@@ -124,6 +124,7 @@ private Q_SLOTS:
         QTest::addRow("unknown command") << QStringList{QStringLiteral("fly")} << "unknown command \"fly\"";
         QTest::addRow("seed beyond 2^53") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--seed"), QStringLiteral("18014398509481985")} << "--seed 18014398509481985: must lie in [0, 9007199254740992]";
         QTest::addRow("target far away") << QStringList{s, QStringLiteral("--target"), QStringLiteral("1e200,0")} << "must lie within 1000 m";
+        QTest::addRow("inertia name in capitals") << QStringList{s, QStringLiteral("--target"), QStringLiteral("0.1,0.1"), QStringLiteral("--inertia"), QStringLiteral("Linear")} << "--inertia Linear: expected a number, linear or constriction";
         QTest::addRow("unknown option") << QStringList{s, QStringLiteral("--targte"), QStringLiteral("0.1,0.1")} << "Unknown option 'targte'";
         QTest::addRow("option without value") << QStringList{s, QStringLiteral("--target")} << "Missing value after '--target'";
     }
@@ -162,7 +163,7 @@ private Q_SLOTS:
         f.close();
         const Run r = cli({QStringLiteral("gait"), QStringLiteral("--robot"), path, QStringLiteral("--out"), dir.filePath(QStringLiteral("g.csv"))});
         QCOMPARE(r.code, 2);
-        QVERIFY2(r.err.contains("robot.mass = 0"), r.err.constData());
+        QVERIFY2(QString::fromUtf8(r.err).contains(path + QStringLiteral(": mass = 0: a gait follows the centre of mass")), r.err.constData());
     }
 
     void badRobotFileNamesFileAndPath()
@@ -236,6 +237,9 @@ private Q_SLOTS:
         QTest::addRow("project missing") << QStringList{g, QStringLiteral("--project"), QStringLiteral("/no/p.json"), QStringLiteral("--out"), QStringLiteral("/tmp/x.csv")} << "/no/p.json: cannot read";
         QTest::addRow("chain robot") << QStringList{g, QStringLiteral("--robot"), kArm, QStringLiteral("--out"), QStringLiteral("/tmp/x.csv")} << "gaits need a biped";
         QTest::addRow("unwritable") << QStringList{g, QStringLiteral("--out"), QStringLiteral("/no/such/dir/x.csv")} << "/no/such/dir/x.csv: cannot write";
+        QTest::addRow("project over the walk") << QStringList{g, QStringLiteral("--out"), QStringLiteral("/tmp/same.csv"), QStringLiteral("--save-project"), QStringLiteral("/tmp/same.csv")} << "--save-project /tmp/same.csv: must differ from --out";
+        QTest::addRow("stray word") << QStringList{g, QStringLiteral("solve"), QStringLiteral("--out"), QStringLiteral("/tmp/x.csv")} << "unexpected argument \"solve\"";
+        QTest::addRow("gait parameter named") << QStringList{g, QStringLiteral("--step-length"), QStringLiteral("0.51"), QStringLiteral("--out"), QStringLiteral("/tmp/x.csv")} << "gait.step_length = 0.51: must lie in [-0.5, 0.5] m";
     }
     void gaitBadInputExitsTwo() { badInputExitsTwo(); }
 

@@ -195,6 +195,8 @@ private Q_SLOTS:
         QTest::addRow("chain robot") << QByteArray("\"robot\": \"default\"")
                                      << QByteArray(R"("robot": {"format":"gaitswarm-robot","version":1,"name":"arm","type":"chain","links":[{"length":0.2,"mass":0,"joint":{"name":"j","min_deg":0,"max_deg":1}}]})")
                                      << "gaits need a biped";
+        QTest::addRow("a billion particles") << QByteArray("\"seed\": 1") << QByteArray("\"seed\": 1, \"particles\": 1000000000") << "pso.particles = 1000000000: must lie in [1, 100000]";
+        QTest::addRow("torso pitch as written") << QByteArray("\"torso_pitch_deg\": 0") << QByteArray("\"torso_pitch_deg\": 61") << "gait.torso_pitch_deg = 61: must lie in [-60, 60] degrees";
         QTest::addRow("wrong version") << QByteArray("\"version\": 1") << QByteArray("\"version\": 9") << "version = 9: unsupported version";
     }
     void rejectsBadProjects()

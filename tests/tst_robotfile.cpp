@@ -125,6 +125,11 @@ private Q_SLOTS:
             "links = [array of 0]: a chain needs at least one link");
         row("NaN as text", armWith(len, QStringLiteral("\"length\":\"NaN\",")), "links[0].length = \"NaN\": must be a number");
         row("base not a pair", armWith(QStringLiteral("\"base\":[0,0]"), QStringLiteral("\"base\":[0]")), "base = [array of 1]: must be [x, y]");
+        row("absurd length", armWith(len, QStringLiteral("\"length\":1e300,")), "links[0].length = 1e+300: must lie in [0, 100] m");
+        row("absurd mass", armWith(QStringLiteral("\"mass\":0.1,\"joint\":{\"name\":\"elbow\""), QStringLiteral("\"mass\":1e300,\"joint\":{\"name\":\"elbow\"")),
+            "links[1].mass = 1e+300: must lie in [0, 10000] kg");
+        row("long value cut short", armWith(QStringLiteral("\"name\":\"arm\","), QStringLiteral("\"name\":\"arm\",\"note\":\"") + QString(300, u'x') + QStringLiteral("\",")),
+            "(300 characters): unknown field");
         row("syntax error", armWith(QStringLiteral("\"name\":\"arm\","), QStringLiteral("\"name\":\"arm\",,")), "line 1, column");
         row("not an object", QByteArray("[1, 2]"), "must be a JSON object");
         row("empty file", QByteArray(""), "invalid JSON");

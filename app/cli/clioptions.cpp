@@ -50,6 +50,12 @@ bool parseArguments(QCommandLineParser& p, const QStringList& arguments)
     return true;
 }
 
+void rejectExtraArguments(const QCommandLineParser& p)
+{
+    if (p.positionalArguments().size() > 1)
+        throw BadInput{QStringLiteral("unexpected argument \"%1\" (options start with --)").arg(p.positionalArguments().at(1))};
+}
+
 double parseNumber(const QString& option, const QString& text)
 {
     bool ok = false;
@@ -109,8 +115,11 @@ IkSettings ikSettingsFrom(const QCommandLineParser& p, IkSettings s)
         } else if (m == InertiaMode::Linear) {
             s.pso.inertia = InertiaMode::Linear;
         } else {
+            bool ok = false;
             s.pso.inertia = InertiaMode::Constant;
-            s.pso.w = parseNumber(QStringLiteral("inertia"), v);
+            s.pso.w = v.trimmed().toDouble(&ok);
+            if (!ok || !std::isfinite(s.pso.w))
+                throw BadInput{QStringLiteral("--inertia %1: expected a number, linear or constriction").arg(v)};
         }
     }
     if (has("c1"))

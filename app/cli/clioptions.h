@@ -32,6 +32,9 @@ IkSettings ikSettingsFrom(const QCommandLineParser& p, IkSettings base = {});
 /// --help prints the help and returns false (the command then exits 0).
 bool parseArguments(QCommandLineParser& p, const QStringList& arguments);
 
+/// The command word is the only positional argument: anything else is BadInput.
+void rejectExtraArguments(const QCommandLineParser& p);
+
 double parseNumber(const QString& option, const QString& text);
 long long parseInteger(const QString& option, const QString& text, long long min, long long max);
 Eigen::Vector2d parsePoint(const QString& option, const QString& text);

@@ -59,8 +59,16 @@ Project projectFrom(const QCommandLineParser& p)
     num("com-height", g.comHeight);
     num("double-support", g.doubleSupportRatio);
     g.ik = ikSettingsFrom(p, g.ik);
-    if (const QString e = g.validateFor(pr.robot); !e.isEmpty())
+    if (QString e = g.validateFor(pr.robot); !e.isEmpty()) {
+        // Name where the bad value lives: the --robot file, the project's robot, or the gait parameters.
+        if (e.startsWith(QLatin1String("robot.")))
+            e = p.isSet(QStringLiteral("robot")) ? QStringLiteral("%1: %2").arg(p.value(QStringLiteral("robot")), e.mid(6))
+                : p.isSet(QStringLiteral("project")) ? QStringLiteral("%1: %2").arg(p.value(QStringLiteral("project")), e)
+                                                     : e;
+        else if (!e.startsWith(QLatin1String("pso.")))
+            e = QStringLiteral("gait.") + e;
         throw BadInput{e};
+    }
     return pr;
 }
 
@@ -131,12 +139,16 @@ int runGait(const QStringList& arguments)
     });
     if (!parseArguments(p, arguments))
         return ExitConverged;
+    rejectExtraArguments(p);
     if (!p.isSet(QStringLiteral("out")))
         throw BadInput{QStringLiteral("--out FILE.csv|FILE.json is required")};
     const QString out = p.value(QStringLiteral("out"));
     const QString suffix = QFileInfo(out).suffix().toLower();
     if (suffix != QLatin1String("csv") && suffix != QLatin1String("json"))
         throw BadInput{QStringLiteral("--out %1: the file must end in .csv or .json").arg(out)};
+    if (p.isSet(QStringLiteral("save-project")) && QFileInfo(p.value(QStringLiteral("save-project"))).absoluteFilePath()
+                                                       == QFileInfo(out).absoluteFilePath())
+        throw BadInput{QStringLiteral("--save-project %1: must differ from --out").arg(p.value(QStringLiteral("save-project")))};
     const Project pr = projectFrom(p);
     if (p.isSet(QStringLiteral("save-project")))
         if (const QString e = saveProjectFile(pr, p.value(QStringLiteral("save-project"))); !e.isEmpty())
@@ -152,6 +164,8 @@ int runGait(const QStringList& arguments)
     } else {
         o << report(g) << "written     " << out
           << (suffix == QLatin1String("csv") ? QStringLiteral(" and %1.quality.json").arg(out) : QString()) << '\n';
+        if (p.isSet(QStringLiteral("save-project")))
+            o << "project     " << p.value(QStringLiteral("save-project")) << '\n';
     }
     return g.quality.ok() && !g.cancelled ? ExitConverged : ExitNotConverged;
 }
@@ -168,6 +182,7 @@ int runDemo(const QStringList& arguments)
     addPsoOptions(p);
     if (!parseArguments(p, arguments))
         return ExitConverged;
+    rejectExtraArguments(p);
     const Gait g = generate(projectFrom(p));
     QTextStream o(stdout);
     o << "GaitSwarm demo: IK-PSO walk of " << g.robot.name << "\n";

@@ -29,7 +29,7 @@ int main(int argc, char* argv[])
             return gs::cli::runGait(args);
         if (command == QLatin1String("demo"))
             return gs::cli::runDemo(args);
-        if (command == QLatin1String("--help") || command == QLatin1String("-h") || command == QLatin1String("help")) {
+        if (command.startsWith(QLatin1String("--help")) || command == QLatin1String("-h") || command == QLatin1String("help")) {
             QTextStream(stdout) << usage;
             return 0;
         }

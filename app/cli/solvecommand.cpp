@@ -61,8 +61,7 @@ int runSolve(const QStringList& arguments)
     addPsoOptions(p);
     if (!parseArguments(p, arguments))
         return ExitConverged;
-    if (!p.positionalArguments().isEmpty() && p.positionalArguments().size() > 1)
-        throw BadInput{QStringLiteral("unexpected argument: %1").arg(p.positionalArguments().at(1))};
+    rejectExtraArguments(p);
 
     const RobotDescription robot = robotFrom(p);
     const IkSettings settings = ikSettingsFrom(p);
@@ -85,7 +84,11 @@ int runSolve(const QStringList& arguments)
         const qsizetype eq = a.indexOf(u'=');
         if (eq <= 0)
             throw BadInput{QStringLiteral("--angle %1: expected NAME=DEG, e.g. torso_pitch=0").arg(a)};
-        goal.angles.push_back({a.left(eq), parseNumber(QStringLiteral("angle"), a.mid(eq + 1)) * std::numbers::pi / 180.0});
+        bool ok = false;
+        const double deg = a.mid(eq + 1).trimmed().toDouble(&ok);
+        if (!ok || !std::isfinite(deg))
+            throw BadInput{QStringLiteral("--angle %1: the angle is not a finite number of degrees").arg(a)};
+        goal.angles.push_back({a.left(eq), deg * std::numbers::pi / 180.0});
     }
     if (goal.points.empty() && goal.angles.empty())
         throw BadInput{QStringLiteral("nothing to solve: give --target X,Y (and --point NAME), --com X,Y or --angle NAME=DEG")};
@@ -127,7 +130,7 @@ int runSolve(const QStringList& arguments)
             {QStringLiteral("refinements"), r.refinements},
             {QStringLiteral("time_ms"), r.timeMs},
             {QStringLiteral("tolerance_m"), settings.tolerance},
-            {QStringLiteral("seed"), QString::number(settings.pso.seed)},
+            {QStringLiteral("seed"), double(settings.pso.seed)},  // exact: seeds are at most 2^53
         };
         out() << QJsonDocument(o).toJson(QJsonDocument::Compact) << '\n';
     } else {

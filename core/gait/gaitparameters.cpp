@@ -14,8 +14,10 @@ QString range(const char* field, double v, double lo, double hi, const char* uni
 {
     if (std::isfinite(v) && v >= lo && v <= hi)
         return QString();
+    // Degree fields come back from radians: 12 digits print the value as the file gave it.
+    const bool degrees = QLatin1String(field).endsWith(QLatin1String("_deg"));
     return QStringLiteral("%1 = %2: must lie in [%3, %4]%5")
-        .arg(QLatin1String(field), QString::number(v, 'g', QLocale::FloatingPointShortest))
+        .arg(QLatin1String(field), degrees ? QString::number(v, 'g', 12) : formatValue(v))
         .arg(lo).arg(hi).arg(*unit ? QStringLiteral(" ") + QLatin1String(unit) : QString());
 }
 QString positive(const char* field, double v)
@@ -41,7 +43,7 @@ QString GaitParameters::validate() const
         range("rate", rate, 50.0, 200.0, "Hz"),
         range("torso_pitch_deg", torsoPitch / kDeg, -60.0, 60.0, "degrees"),
         range("gravity", gravity, 0.1, 100.0, "m/s^2"),
-        positive("max_joint_speed_deg_s", maxJointSpeed / kDeg),
+        positive("max_joint_speed_deg_s", std::round(maxJointSpeed / kDeg * 1e9) / 1e9),
         positive("weights.com", weights.com),
         positive("weights.swing", weights.swing),
         positive("weights.torso", weights.torso),
@@ -62,14 +64,14 @@ QString GaitParameters::validateFor(const RobotDescription& robot) const
     if (robot.type != RobotType::Biped)
         return QStringLiteral("robot.type = \"chain\": gaits need a biped (robot \"%1\")").arg(robot.name);
     const auto model = makeModel(robot);
-    if (!(model->totalMass() > 0.0))
+    if (!(model->totalMass() > 1e-9))
         return QStringLiteral("robot.mass = 0: a gait follows the centre of mass, so the robot needs mass (robot \"%1\")")
             .arg(robot.name);
     const auto standing = model->pose(Eigen::VectorXd::Zero(BipedModel::kDof)).com().y();
     if (comHeight >= standing)
         return QStringLiteral("com_height = %1: must be below the robot's standing COM height (%2 m), the most "
                               "the legs can reach")
-            .arg(QString::number(comHeight, 'g', QLocale::FloatingPointShortest)).arg(standing, 0, 'f', 4);
+            .arg(QString::number(comHeight, 'g', QLocale::FloatingPointShortest)).arg(standing, 0, 'g', 6);
     return QString();
 }
 

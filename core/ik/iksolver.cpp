@@ -13,8 +13,7 @@ QString IkSettings::validate() const
     if (QString e = pso.validate(); !e.isEmpty())
         return e;
     auto bad = [](const char* field, double v, const char* why) {
-        return QStringLiteral("pso.%1 = %2: %3")
-            .arg(QLatin1String(field), QString::number(v, 'g', QLocale::FloatingPointShortest), QLatin1String(why));
+        return QStringLiteral("pso.%1 = %2: %3").arg(QLatin1String(field), formatValue(v), QLatin1String(why));
     };
     if (!std::isfinite(tolerance) || tolerance <= 0.0)
         return bad("tolerance_m", tolerance, "must be > 0 (metres)");

@@ -34,7 +34,12 @@ QString JsonReader::describe(const QJsonValue& v)
     case QJsonValue::Null: return QStringLiteral("null");
     case QJsonValue::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
     case QJsonValue::Double: return QString::number(v.toDouble(), 'g', QLocale::FloatingPointShortest);
-    case QJsonValue::String: return u'"' + v.toString() + u'"';
+    case QJsonValue::String: {
+        const QString s = v.toString();
+        if (s.size() <= 80)
+            return u'"' + s + u'"';
+        return QStringLiteral("\"%1…\" (%2 characters)").arg(s.left(60)).arg(s.size());
+    }
     case QJsonValue::Array: return QStringLiteral("[array of %1]").arg(v.toArray().size());
     case QJsonValue::Object: return QStringLiteral("{object}");
     }

@@ -50,6 +50,10 @@ public:
     double positive(double v, const QString& path);
     double nonNegative(double v, const QString& path);
     double inRange(double v, double lo, double hi, const QString& path, const QString& unit);
+    /// Physical bounds for robot numbers (they also keep every sum and square finite).
+    double length(double v, const QString& path) { return inRange(positive(v, path), 0.0, 100.0, path, QStringLiteral("m")); }
+    double mass(double v, const QString& path) { return inRange(nonNegative(v, path), 0.0, 10000.0, path, QStringLiteral("kg")); }
+    double offset(double v, const QString& path) { return inRange(v, -100.0, 100.0, path, QStringLiteral("m")); }
 
 private:
     QJsonValue require(const QJsonObject& o, const char* key, const QString& path);

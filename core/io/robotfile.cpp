@@ -42,9 +42,9 @@ Segment readSegment(JsonReader& r, const QJsonObject& root, const char* key)
     const QJsonObject o = r.object(root, key, QString());
     r.onlyKeys(o, path, {"length", "mass", "com"});
     Segment s;
-    s.length = r.positive(r.number(o, "length", path), JsonReader::join(path, QStringLiteral("length")));
-    s.mass = r.nonNegative(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
-    s.comOffset = r.number(o, "com", path);
+    s.length = r.length(r.number(o, "length", path), JsonReader::join(path, QStringLiteral("length")));
+    s.mass = r.mass(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
+    s.comOffset = r.offset(r.number(o, "com", path), JsonReader::join(path, QStringLiteral("com")));
     return s;
 }
 
@@ -84,7 +84,7 @@ std::vector<PointMass> readPointMasses(JsonReader& r, const QJsonObject& root, c
         if (r.ok() && !allowed.contains(pm.at))
             r.fail(JsonReader::join(path, QStringLiteral("at")), o.value(QLatin1String("at")),
                    QStringLiteral("unknown point (expected one of: %1)").arg(allowed.join(QStringLiteral(", "))));
-        pm.mass = r.nonNegative(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
+        pm.mass = r.mass(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
         out.push_back(pm);
     }
     return out;
@@ -149,6 +149,8 @@ RobotDescription readChain(JsonReader& r, const QJsonObject& root)
     robot.type = RobotType::Chain;
     ChainDescription& c = robot.chain;
     c.base = root.contains(QLatin1String("base")) ? readVector2(r, root, "base", QString()) : Eigen::Vector2d::Zero();
+    r.inRange(c.base.x(), -10000.0, 10000.0, QStringLiteral("base[0]"), QStringLiteral("m"));
+    r.inRange(c.base.y(), -10000.0, 10000.0, QStringLiteral("base[1]"), QStringLiteral("m"));
     const QJsonArray links = r.array(root, "links", QString());
     if (r.ok() && links.isEmpty())
         r.fail(QStringLiteral("links"), QJsonValue(links), QStringLiteral("a chain needs at least one link"));
@@ -161,9 +163,9 @@ RobotDescription readChain(JsonReader& r, const QJsonObject& root)
         const QJsonObject o = links[i].toObject();
         r.onlyKeys(o, path, {"length", "mass", "com", "joint"});
         ChainLink l;
-        l.length = r.positive(r.number(o, "length", path), JsonReader::join(path, QStringLiteral("length")));
-        l.mass = r.nonNegative(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
-        l.comOffset = r.optionalNumber(o, "com", path).value_or(0.5 * l.length);
+        l.length = r.length(r.number(o, "length", path), JsonReader::join(path, QStringLiteral("length")));
+        l.mass = r.mass(r.number(o, "mass", path), JsonReader::join(path, QStringLiteral("mass")));
+        l.comOffset = r.offset(r.optionalNumber(o, "com", path).value_or(0.5 * l.length), JsonReader::join(path, QStringLiteral("com")));
         l.joint = readJoint(r, r.object(o, "joint", path), JsonReader::join(path, QStringLiteral("joint")), QString());
         for (const ChainLink& prev : c.links)
             if (r.ok() && prev.joint.name == l.joint.name)
@@ -193,13 +195,15 @@ RobotDescription readBiped(JsonReader& r, const QJsonObject& root)
     const QJsonObject f = r.object(root, "foot", QString());
     const QString fp = QStringLiteral("foot");
     r.onlyKeys(f, fp, {"ankle_height", "heel", "toe", "mass", "com"});
-    b.foot.ankleHeight = r.positive(r.number(f, "ankle_height", fp), QStringLiteral("foot.ankle_height"));
-    b.foot.heel = r.nonNegative(r.number(f, "heel", fp), QStringLiteral("foot.heel"));
-    b.foot.toe = r.nonNegative(r.number(f, "toe", fp), QStringLiteral("foot.toe"));
+    b.foot.ankleHeight = r.length(r.number(f, "ankle_height", fp), QStringLiteral("foot.ankle_height"));
+    b.foot.heel = r.offset(r.nonNegative(r.number(f, "heel", fp), QStringLiteral("foot.heel")), QStringLiteral("foot.heel"));
+    b.foot.toe = r.offset(r.nonNegative(r.number(f, "toe", fp), QStringLiteral("foot.toe")), QStringLiteral("foot.toe"));
     if (r.ok() && b.foot.heel + b.foot.toe <= 0.0)
         r.fail(QStringLiteral("foot.toe"), QString::number(b.foot.toe), QStringLiteral("the sole (heel + toe) must be longer than 0"));
-    b.foot.mass = r.nonNegative(r.number(f, "mass", fp), QStringLiteral("foot.mass"));
+    b.foot.mass = r.mass(r.number(f, "mass", fp), QStringLiteral("foot.mass"));
     b.foot.com = readVector2(r, f, "com", fp);
+    r.offset(b.foot.com.x(), QStringLiteral("foot.com[0]"));
+    r.offset(b.foot.com.y(), QStringLiteral("foot.com[1]"));
     const QJsonObject j = r.object(root, "joints", QString());
     r.onlyKeys(j, QStringLiteral("joints"), {"hip", "knee", "ankle"});
     b.hip = readJoint(r, r.object(j, "hip", QStringLiteral("joints")), QStringLiteral("joints.hip"), QStringLiteral("hip"));

@@ -37,6 +37,13 @@ const std::pair<StopReason, const char*> kStop[] = {
 
 }  // namespace
 
+QString formatValue(double v)
+{
+    if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15)
+        return QString::number((long long)v);
+    return QString::number(v, 'g', QLocale::FloatingPointShortest);
+}
+
 QString nameOf(InertiaMode m) { return name(m, kInertia); }
 QString nameOf(Topology t) { return name(t, kTopology); }
 QString nameOf(BoundHandling b) { return name(b, kBounds); }
@@ -50,14 +57,13 @@ std::optional<StopReason> stopReasonFromString(const QString& s) { return lookup
 QString PsoSettings::validate() const
 {
     auto bad = [](const char* field, double v, const char* why) {
-        return QStringLiteral("pso.%1 = %2: %3")
-            .arg(QLatin1String(field), QString::number(v, 'g', QLocale::FloatingPointShortest), QLatin1String(why));
+        return QStringLiteral("pso.%1 = %2: %3").arg(QLatin1String(field), formatValue(v), QLatin1String(why));
     };
     const auto finite = [](double v) { return std::isfinite(v); };
-    if (particles < 1)
-        return bad("particles", particles, "must be at least 1");
-    if (maxIterations < 0)
-        return bad("max_iterations", maxIterations, "must be >= 0");
+    if (particles < 1 || particles > 100000)
+        return bad("particles", particles, "must lie in [1, 100000]");
+    if (maxIterations < 0 || maxIterations > 100000000)
+        return bad("max_iterations", maxIterations, "must lie in [0, 100000000]");
     if (!finite(w) || w < 0.0 || w > 1.5)
         return bad("w", w, "must lie in [0, 1.5]");
     if (!finite(wStart) || wStart < 0.0 || wStart > 1.5)

@@ -22,6 +22,9 @@ enum class BoundHandling {
 };
 enum class StopReason { Converged, MaxIterations, Stalled, TimeBudget, Cancelled, InvalidInput };
 
+/// A number as messages show it: integers as integers, others in shortest round-trip form.
+QString formatValue(double v);
+
 QString nameOf(InertiaMode m);
 QString nameOf(Topology t);
 QString nameOf(BoundHandling b);
