@@ -38,6 +38,8 @@
 #include "ik/iksolver.h"
 #include "io/projectfile.h"
 
+#include "solvetimes.h"
+
 #include <benchmark/benchmark.h>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/pso.hpp>
@@ -220,7 +222,7 @@ template <class SolveFn>
 void solveFrames(benchmark::State& state, SolveFn&& solve)
 {
     const Sample& s = sample();
-    std::vector<double> us;
+    bench::SolveTimes us;
     long long solved = 0, framesAll = 0;
     double evals = 0.0, worst = 0.0;
     for (auto _ : state) {
@@ -231,7 +233,7 @@ void solveFrames(benchmark::State& state, SolveFn&& solve)
             for (unsigned seed = 1; seed <= unsigned(kSeeds); ++seed) {
                 const Solve r = solve(f, seed);
                 const Judge::Verdict v = judge(r.q);
-                us.push_back(r.us);
+                us.add(r.us);
                 solved += v.solved;
                 all = all && v.solved;
                 evals += r.evals;
@@ -240,18 +242,13 @@ void solveFrames(benchmark::State& state, SolveFn&& solve)
             framesAll += all;
         }
     }
-    const double n = double(us.size());
-    std::sort(us.begin(), us.end());
-    const auto rank = [&](double p) { return us[std::min(us.size() - 1, size_t(std::ceil(p * n)) - 1)]; };
-    double sum = 0.0;
-    for (double t : us)
-        sum += t;
+    const double n = us.count();
     state.counters["frames"] = double(s.frames.size());
     state.counters["solve_rate"] = double(solved) / n;
     state.counters["frames_all"] = double(framesAll);
-    state.counters["median_us"] = rank(0.5);
-    state.counters["p90_us"] = rank(0.9);
-    state.counters["mean_us"] = sum / n;
+    state.counters["median_us"] = us.percentile(0.5);
+    state.counters["p90_us"] = us.percentile(0.9);
+    state.counters["mean_us"] = us.mean();
     state.counters["evals"] = evals / n;
     state.counters["worst_res_um"] = worst * 1e6;
 }

@@ -15,6 +15,8 @@
 
 #include "ik/iksolver.h"
 
+#include "solvetimes.h"
+
 #include <benchmark/benchmark.h>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
@@ -45,15 +47,14 @@ template <class Solve>
 void solveAll(benchmark::State& state, Solve&& solve)
 {
     const std::vector<bench::Target>& targets = bench::swingLegTargets();
-    std::vector<double> us;
-    us.reserve(targets.size() * 4);
+    bench::SolveTimes us;
     long long solved = 0, reached = 0, claimed = 0;
     double fkEvals = 0.0, worst = 0.0;
     for (auto _ : state) {
         for (size_t i = 0; i < targets.size(); ++i) {
             const Solution s = solve(i, targets[i]);
             const bench::Verdict v = bench::judge(targets[i], s.q1, s.q2);
-            us.push_back(s.us);
+            us.add(s.us);
             solved += v.solved();
             reached += v.reached;
             claimed += s.claimed;
@@ -61,19 +62,14 @@ void solveAll(benchmark::State& state, Solve&& solve)
             worst = std::max(worst, v.residual);
         }
     }
-    const double n = double(us.size());
-    std::sort(us.begin(), us.end());
-    const auto rank = [&](double p) { return us[std::min(us.size() - 1, size_t(std::ceil(p * n)) - 1)]; };
-    double sum = 0.0;
-    for (double t : us)
-        sum += t;
-    state.SetItemsProcessed(int64_t(us.size()));
+    const double n = us.count();
+    state.SetItemsProcessed(int64_t(n));
     state.counters["solve_rate"] = double(solved) / n;
     state.counters["reach_rate"] = double(reached) / n;
     state.counters["claim_rate"] = double(claimed) / n;
-    state.counters["median_us"] = rank(0.5);
-    state.counters["p99_us"] = rank(0.99);
-    state.counters["mean_us"] = sum / n;
+    state.counters["median_us"] = us.percentile(0.5);
+    state.counters["p99_us"] = us.percentile(0.99);
+    state.counters["mean_us"] = us.mean();
     state.counters["fk_evals"] = fkEvals / n;
     state.counters["worst_res_um"] = worst * 1e6;
 }
