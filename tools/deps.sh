@@ -1,5 +1,5 @@
 #!/bin/sh
-# Installs what GaitSwarm needs to build and test, from Debian's packages (Debian 12 / Ubuntu 22.04+).
+# Installs what GaitSwarm needs to build and test, from Debian's packages (Debian 12+, Ubuntu 24.04+: Qt 6.4 or newer).
 # Fast when everything is already there (no apt-get update). With --bench, also the benchmark peers.
 set -eu
 PKGS="cmake g++ make qt6-base-dev qt6-serialport-dev libeigen3-dev libqcustomplot-dev"
