@@ -143,6 +143,49 @@ private Q_SLOTS:
         }
     }
 
+    void bipedJacobianMatchesFiniteDifferences()
+    {
+        BipedDescription b = kitBiped();
+        b.pointMasses.push_back({QStringLiteral("battery"), QStringLiteral("torso_top"), 0.05});
+        b.pointMasses.push_back({QStringLiteral("servo"), QStringLiteral("right_knee"), 0.055});
+        std::mt19937_64 rng(5);
+        std::uniform_real_distribution<double> u(-1.2, 1.2);
+        for (Side side : {Side::Left, Side::Right}) {
+            const BipedModel m(b, side, {0.03, 0.0});
+            std::vector<int> points;
+            for (int k = 0; k < m.pointNames().size(); ++k)
+                points.push_back(k);
+            std::vector<int> angles;
+            for (int a = 0; a < m.angleNames().size(); ++a)
+                angles.push_back(a);
+            for (int trial = 0; trial < 20; ++trial) {
+                Eigen::VectorXd q(6);
+                for (int j = 0; j < 6; ++j)
+                    q[j] = u(rng);
+                BatchWorkspace ws;
+                m.prepare(ws, 1);
+                m.evaluate(q, ws);
+                Eigen::MatrixXd J(2 * points.size() + angles.size(), 6);
+                QVERIFY(m.jacobian(ws, 0, points, angles, J));
+                const double h = 1e-6;
+                for (int i = 0; i < 6; ++i) {
+                    Eigen::VectorXd qp = q, qm = q;
+                    qp[i] += h;
+                    qm[i] -= h;
+                    const auto a = m.pose(qp), c = m.pose(qm);
+                    for (size_t k = 0; k < points.size(); ++k) {
+                        const Eigen::Vector2d d = (a.points[k] - c.points[k]) / (2 * h);
+                        QVERIFY2((J.block(2 * int(k), i, 2, 1) - d).norm() < 1e-8,
+                                 qPrintable(QStringLiteral("%1 stance, %2, joint %3").arg(sideName(side), m.pointNames()[int(k)]).arg(i)));
+                    }
+                    for (size_t k = 0; k < angles.size(); ++k)
+                        QVERIFY2(std::abs(J(2 * int(points.size()) + int(k), i) - (a.angles[k] - c.angles[k]) / (2 * h)) < 1e-8,
+                                 qPrintable(m.angleNames()[int(k)]));
+                }
+            }
+        }
+    }
+
     void batchEqualsOneByOne()
     {
         const BipedModel m(kitBiped(), Side::Right, {0.2, 0.0});

@@ -144,4 +144,90 @@ void BipedModel::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorks
     G.row(m_stance == Side::Left ? RightSole : LeftSole) = A.row(SwFootSeg);
 }
 
+bool BipedModel::jacobian(const BatchWorkspace& ws, int col, const std::vector<int>& pointRows,
+                          const std::vector<int>& angleRows, Eigen::Ref<Eigen::MatrixXd> J) const
+{
+    const int st = m_stance == Side::Left ? 0 : 3;
+    const int sw = 3 - st;
+    // dA/dq: rows the segments (StShank .. SwFoot), columns the joints in robot order.
+    Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
+    G(StShankSeg, st + 2) = -1.0;
+    G.row(StThighSeg) = G.row(StShankSeg);
+    G(StThighSeg, st + 1) = -1.0;
+    G.row(TorsoSeg) = G.row(StThighSeg);
+    G(TorsoSeg, st) = -1.0;
+    G.row(SwThighSeg) = G.row(TorsoSeg);
+    G(SwThighSeg, sw) = 1.0;
+    G.row(SwShankSeg) = G.row(SwThighSeg);
+    G(SwShankSeg, sw + 1) = 1.0;
+    G.row(SwFootSeg) = G.row(SwShankSeg);
+    G(SwFootSeg, sw + 2) = 1.0;
+
+    const auto u = [&](int s) { return Eigen::Vector2d(ws.cosA(s, col), ws.sinA(s, col)); };
+    const auto perp = [&](int s) { return Eigen::Vector2d(-ws.sinA(s, col), ws.cosA(s, col)); };
+    // d/dA of (c u(A)) is c perp(A); of (c perp(A)) is -c u(A).
+    using Row = Eigen::Matrix<double, 2, 6>;
+    const auto alongU = [&](int s, double c) -> Row { return c * perp(s) * G.row(s); };
+    const auto alongPerp = [&](int s, double c) -> Row { return -c * u(s) * G.row(s); };
+
+    const double ha = m_desc.foot.ankleHeight, lth = m_desc.thigh.length, lsh = m_desc.shank.length;
+    const Row zero = Row::Zero();
+    const Row stKnee = alongU(StShankSeg, -lsh);
+    const Row hip = stKnee + alongU(StThighSeg, -lth);
+    const Row swKnee = hip + alongU(SwThighSeg, lth);
+    const Row swAnkle = swKnee + alongU(SwShankSeg, lsh);
+    const Row swFoot = swAnkle + alongPerp(SwFootSeg, -ha);  // ankle - ha * perp(sole)
+    const auto derivative = [&](int row) -> Row {
+        // Side names alias the role rows.
+        if (row >= FirstLeft && row < FirstRight)
+            row = (m_stance == Side::Left ? StKnee : SwKnee) + (row - FirstLeft);
+        else if (row >= FirstRight && row < Com)
+            row = (m_stance == Side::Left ? SwKnee : StKnee) + (row - FirstRight);
+        switch (row) {
+        case Hip: return hip;
+        case TorsoTop: return hip + alongU(TorsoSeg, m_desc.torso.length);
+        case StKnee: return stKnee;
+        case SwKnee: return swKnee;
+        case SwAnkle: return swAnkle;
+        case SwFoot: return swFoot;
+        case SwToe: return swFoot + alongU(SwFootSeg, m_desc.foot.toe);
+        case SwHeel: return swFoot + alongU(SwFootSeg, -m_desc.foot.heel);
+        default: return zero;  // the stance foot, ankle, toe and heel do not move
+        }
+    };
+    const auto comDerivative = [&]() -> Row {
+        if (!(m_totalMass > 0.0))
+            return zero;
+        const Segment& to = m_desc.torso;
+        const Segment& th = m_desc.thigh;
+        const Segment& sh = m_desc.shank;
+        const FootSpec& f = m_desc.foot;
+        Row d = to.mass * (hip + alongU(TorsoSeg, to.comOffset))
+                + th.mass * (2.0 * hip + alongU(StThighSeg, th.comOffset) + alongU(SwThighSeg, th.comOffset))
+                + sh.mass * (stKnee + swKnee + alongU(StShankSeg, sh.comOffset) + alongU(SwShankSeg, sh.comOffset))
+                + f.mass * (swFoot + alongU(SwFootSeg, f.com.x()) + alongPerp(SwFootSeg, f.com.y()));
+        for (const auto& [row, mass] : m_extraMasses)
+            d += mass * derivative(row);
+        return d / m_totalMass;
+    };
+
+    int r = 0;
+    for (const int k : pointRows) {
+        J.middleRows(r, 2) = k == Com ? comDerivative() : derivative(k);
+        r += 2;
+    }
+    for (const int a : angleRows) {
+        const bool swingSole = a == SwingSole || (a == LeftSole && m_stance == Side::Right)
+                               || (a == RightSole && m_stance == Side::Left);
+        if (a == TorsoPitch)
+            J.row(r) = G.row(TorsoSeg);
+        else if (swingSole)
+            J.row(r) = G.row(SwFootSeg);
+        else
+            J.row(r).setZero();  // the stance sole is flat by construction
+        ++r;
+    }
+    return true;
+}
+
 }  // namespace gs
