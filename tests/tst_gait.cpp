@@ -52,21 +52,25 @@ class TestGait : public QObject {
 private Q_SLOTS:
     void lipmClosedFormMatchesIntegration()
     {
+        // The walk plan's single support: the closed form from x0 to x1 about p, against RK4 integration of
+        // x'' = (x - p) / Tc^2 started from the closed form's own initial velocity.
         const double Tc = lipm::timeConstant(0.145, 9.81);
-        for (const auto& [x0, v0, p] : {std::tuple{-0.02, 0.1, 0.0}, std::tuple{0.05, -0.03, 0.04}, std::tuple{0.0, 0.0, 0.01}}) {
+        for (const auto& [x0, x1, p] : {std::tuple{-0.02, 0.03, 0.0}, std::tuple{0.05, 0.02, 0.04}, std::tuple{0.01, 0.01, 0.01}}) {
             for (double T : {0.1, 0.32, 0.64}) {
-                const auto [x, v] = integrate(x0, v0, p, Tc, T, 20000);
-                const lipm::State s = lipm::evolve(x0, v0, p, Tc, T);
-                QVERIFY2(std::abs(s.x - x) < 1e-10 && std::abs(s.v - v) < 1e-10,
-                         qPrintable(QStringLiteral("T %1: %2 vs %3").arg(T).arg(s.x, 0, 'g', 15).arg(x, 0, 'g', 15)));
-                QVERIFY(std::abs(s.a - (s.x - p) / (Tc * Tc)) < 1e-12);
+                const lipm::State start = lipm::between(x0, x1, p, Tc, T, 0.0);
+                QVERIFY(std::abs(start.x - x0) < 1e-15);
+                for (double t : {T / 3, T}) {
+                    const auto [x, v] = integrate(x0, start.v, p, Tc, t, 20000);
+                    const lipm::State s = lipm::between(x0, x1, p, Tc, T, t);
+                    QVERIFY2(std::abs(s.x - x) < 1e-10 && std::abs(s.v - v) < 1e-10,
+                             qPrintable(QStringLiteral("T %1, t %2: %3 vs %4").arg(T).arg(t).arg(s.x, 0, 'g', 15).arg(x, 0, 'g', 15)));
+                    QVERIFY(std::abs(s.a - (s.x - p) / (Tc * Tc)) < 1e-12);
+                }
+                QVERIFY(std::abs(lipm::between(x0, x1, p, Tc, T, T).x - x1) < 1e-15);  // lands where asked
             }
         }
-        // The boundary-value primitive lands where asked.
-        const double v = lipm::velocityToReach(-0.02, 0.03, 0.0, Tc, 0.64);
-        QVERIFY(std::abs(lipm::evolve(-0.02, v, 0.0, Tc, 0.64).x - 0.03) < 1e-14);
         // Cart-table ZMP of a pure LIPM motion is the pivot.
-        const lipm::State s = lipm::evolve(-0.02, v, 0.013, Tc, 0.3);
+        const lipm::State s = lipm::between(-0.02, 0.03, 0.013, Tc, 0.64, 0.3);
         QVERIFY(std::abs(lipm::zmp(s.x, s.a, 0.145, 9.81) - 0.013) < 1e-14);
     }
 

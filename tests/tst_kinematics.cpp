@@ -36,6 +36,38 @@ BipedDescription kitBiped()
     return b;
 }
 
+/// Empty when model.jacobian() at q agrees with central differences of model.pose() to 1e-8, else what differs.
+QString jacobianMismatch(const KinematicModel& m, const Eigen::VectorXd& q, const std::vector<int>& points,
+                         const std::vector<int>& angles)
+{
+    BatchWorkspace ws;
+    m.prepare(ws, 1);
+    m.evaluate(q, ws);
+    Eigen::MatrixXd J(2 * points.size() + angles.size(), m.dof());
+    if (!m.jacobian(ws, 0, points, angles, J))
+        return QStringLiteral("no analytic Jacobian");
+    const double h = 1e-6;
+    for (int i = 0; i < m.dof(); ++i) {
+        Eigen::VectorXd qp = q, qm = q;
+        qp[i] += h;
+        qm[i] -= h;
+        const auto a = m.pose(qp), b = m.pose(qm);
+        int r = 0;
+        for (int k : points) {
+            const Eigen::Vector2d d = (a.points[size_t(k)] - b.points[size_t(k)]) / (2 * h);
+            if ((J.block(r, i, 2, 1) - d).norm() >= 1e-8)
+                return QStringLiteral("point %1, joint %2").arg(m.pointNames()[k]).arg(i);
+            r += 2;
+        }
+        for (int k : angles) {
+            if (std::abs(J(r, i) - (a.angles[size_t(k)] - b.angles[size_t(k)]) / (2 * h)) >= 1e-8)
+                return QStringLiteral("angle %1, joint %2").arg(m.angleNames()[k]).arg(i);
+            ++r;
+        }
+    }
+    return QString();
+}
+
 void comparePoint(const Eigen::Vector2d& got, double x, double y, double tol = 1e-9)
 {
     if (std::abs(got.x() - x) > tol || std::abs(got.y() - y) > tol)
@@ -118,28 +150,8 @@ private Q_SLOTS:
         std::uniform_real_distribution<double> u(-2.0, 2.0);
         for (int trial = 0; trial < 20; ++trial) {
             const Eigen::Vector3d q(u(rng), u(rng), u(rng));
-            BatchWorkspace ws;
-            m.prepare(ws, 1);
-            m.evaluate(q, ws);
-            Eigen::MatrixXd J(2 * points.size() + angles.size(), 3);
-            QVERIFY(m.jacobian(ws, 0, points, angles, J));
-            const double h = 1e-6;
-            for (int i = 0; i < 3; ++i) {
-                Eigen::Vector3d qp = q, qm = q;
-                qp[i] += h;
-                qm[i] -= h;
-                const auto a = m.pose(qp), b = m.pose(qm);
-                int r = 0;
-                for (int k : points) {
-                    const Eigen::Vector2d d = (a.points[size_t(k)] - b.points[size_t(k)]) / (2 * h);
-                    QVERIFY2((J.block(r, i, 2, 1) - d).norm() < 1e-8, qPrintable(QStringLiteral("point row %1, joint %2").arg(k).arg(i)));
-                    r += 2;
-                }
-                for (int k : angles) {
-                    QVERIFY(std::abs(J(r, i) - (a.angles[size_t(k)] - b.angles[size_t(k)]) / (2 * h)) < 1e-8);
-                    ++r;
-                }
-            }
+            const QString bad = jacobianMismatch(m, q, points, angles);
+            QVERIFY2(bad.isEmpty(), qPrintable(bad));
         }
     }
 
@@ -162,26 +174,8 @@ private Q_SLOTS:
                 Eigen::VectorXd q(6);
                 for (int j = 0; j < 6; ++j)
                     q[j] = u(rng);
-                BatchWorkspace ws;
-                m.prepare(ws, 1);
-                m.evaluate(q, ws);
-                Eigen::MatrixXd J(2 * points.size() + angles.size(), 6);
-                QVERIFY(m.jacobian(ws, 0, points, angles, J));
-                const double h = 1e-6;
-                for (int i = 0; i < 6; ++i) {
-                    Eigen::VectorXd qp = q, qm = q;
-                    qp[i] += h;
-                    qm[i] -= h;
-                    const auto a = m.pose(qp), c = m.pose(qm);
-                    for (size_t k = 0; k < points.size(); ++k) {
-                        const Eigen::Vector2d d = (a.points[k] - c.points[k]) / (2 * h);
-                        QVERIFY2((J.block(2 * int(k), i, 2, 1) - d).norm() < 1e-8,
-                                 qPrintable(QStringLiteral("%1 stance, %2, joint %3").arg(sideName(side), m.pointNames()[int(k)]).arg(i)));
-                    }
-                    for (size_t k = 0; k < angles.size(); ++k)
-                        QVERIFY2(std::abs(J(2 * int(points.size()) + int(k), i) - (a.angles[k] - c.angles[k]) / (2 * h)) < 1e-8,
-                                 qPrintable(m.angleNames()[int(k)]));
-                }
+                const QString bad = jacobianMismatch(m, q, points, angles);
+                QVERIFY2(bad.isEmpty(), qPrintable(sideName(side) + QStringLiteral(" stance: ") + bad));
             }
         }
     }

@@ -1,7 +1,7 @@
 #pragma once
 // The linear inverted pendulum (Kajita's LIPM) in the sagittal plane, with a pivot at p and constant height z_c:
 //   x'' = (x - p) / Tc^2,  Tc = sqrt(z_c / g)
-//   x(t) = (x0 - p) cosh(t/Tc) + Tc v0 sinh(t/Tc) + p
+//   x(t) = (x0 - p) cosh(t/Tc) + Tc v0 sinh(t/Tc) + p   (evaluated in its boundary-value form, between())
 // and the cart-table ZMP, p = x - (z_c / g) x''.
 
 #include <cmath>
@@ -15,23 +15,6 @@ struct State {
 };
 
 inline double timeConstant(double zc, double g) { return std::sqrt(zc / g); }
-
-/// Closed form from (x0, v0) about the pivot p after t seconds.
-inline State evolve(double x0, double v0, double p, double Tc, double t)
-{
-    const double c = std::cosh(t / Tc), s = std::sinh(t / Tc);
-    State st;
-    st.x = (x0 - p) * c + Tc * v0 * s + p;
-    st.v = (x0 - p) / Tc * s + v0 * c;
-    st.a = (st.x - p) / (Tc * Tc);
-    return st;
-}
-
-/// The initial velocity that takes the pendulum from x0 to x1 in T seconds about p (a boundary-value primitive).
-inline double velocityToReach(double x0, double x1, double p, double Tc, double T)
-{
-    return ((x1 - p) - (x0 - p) * std::cosh(T / Tc)) / (Tc * std::sinh(T / Tc));
-}
 
 /// sinh(a) / sinh(b) and cosh(a) / sinh(b) for 0 <= a <= b, b > 0, without overflow (single supports may last
 /// hundreds of time constants).
