@@ -38,6 +38,22 @@ bool withinLimits(const KinematicModel& m, const Eigen::VectorXd& q)
     return (q.array() >= m.lowerLimits().array()).all() && (q.array() <= m.upperLimits().array()).all();
 }
 
+/// The same chain without an analytic Jacobian: exercises the refiner's central-difference path.
+class NumericOnlyChain final : public KinematicModel {
+public:
+    explicit NumericOnlyChain(std::shared_ptr<const ChainModel> inner) : m_inner(std::move(inner))
+    {
+        m_joints = m_inner->joints();
+        m_pointNames = m_inner->pointNames();
+        m_angleNames = m_inner->angleNames();
+        m_totalMass = m_inner->totalMass();
+    }
+    void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorkspace& ws) const override { m_inner->evaluate(q, ws); }
+
+private:
+    std::shared_ptr<const ChainModel> m_inner;
+};
+
 double angleDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 {
     return std::max(std::abs(std::remainder(a[0] - b[0], 2 * M_PI)), std::abs(std::remainder(a[1] - b[1], 2 * M_PI)));
@@ -129,6 +145,23 @@ private Q_SLOTS:
         QVERIFY2(r.converged(), qPrintable(nameOf(r.status)));
         QVERIFY((r.achieved.front() - target).norm() <= 1e-6);
         QVERIFY(std::abs((test::twoLinkTip(L1, L2, r.angles[0], r.angles[1]) - target).norm() - r.residual) < 1e-12);
+    }
+
+    void numericJacobianPathAlsoConverges()
+    {
+        const auto model = std::make_shared<NumericOnlyChain>(twoLink(-90, 135, -150, 150));
+        IkSolver solver(model, IkSettings{});
+        std::mt19937_64 rng(8);
+        std::uniform_real_distribution<double> q1(-90 * kDeg, 135 * kDeg), q2(-150 * kDeg, 150 * kDeg);
+        for (int i = 0; i < 100; ++i) {
+            const double a = q1(rng), b = q2(rng);
+            const Eigen::Vector2d target = test::twoLinkTip(L1, L2, a, b);
+            solver.setSeed(std::uint64_t(i) + 1);
+            const IkResult r = solver.solve(tipAt(target));
+            QVERIFY2(r.converged(), qPrintable(QString::number(i)));
+            QVERIFY(r.refinements >= 1);
+            QVERIFY((test::twoLinkTip(L1, L2, r.angles[0], r.angles[1]) - target).norm() <= 1e-6);
+        }
     }
 
     void pureSwarmAlsoConverges()
