@@ -132,7 +132,7 @@ private Q_SLOTS:
         std::vector<double> ms;
         for (int i = 0; i < 21; ++i) {
             Project p = doc.project();
-            p.gait.stepLength = 0.04 + 0.001 * (i % 2);
+            p.gait.stepLength = 0.04 + 0.001 * ((i + 1) % 2);  // every edit changes the walk
             QSignalSpy done(&doc, &Document::gaitFinished);
             QElapsedTimer t;
             t.start();

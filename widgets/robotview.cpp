@@ -411,18 +411,24 @@ void RobotView::drawSwarm(QPainter& p) const
     if (!m_swarm || m_swarm->pointsX.cols() == 0 || !m_model || m_swarm->pointsX.rows() != m_model->pointNames().size())
         return;
     const auto lines = skeleton();
-    QColor ghost = palette().color(QPalette::Text);
-    ghost.setAlphaF(0.13f);
-    p.setPen(QPen(ghost, 1.0));
-    p.setBrush(Qt::NoBrush);
+    const QColor text = palette().color(QPalette::Text), base = palette().color(QPalette::Base);
+    const QColor ghost =
+        QColor::fromRgbF(0.13f * text.redF() + 0.87f * base.redF(), 0.13f * text.greenF() + 0.87f * base.greenF(),
+                         0.13f * text.blueF() + 0.87f * base.blueF());
+    // Every particle's segments in one opaque, 1 px drawLines() call: translucent ghosts made the raster engine blend
+    // (and hand to its thread pool) span by span, 31 ms a frame for 200 particles against 5.7 ms now (BENCHMARKS.md).
+    QVector<QLineF> segments;
+    segments.reserve(qsizetype(m_swarm->pointsX.cols()) * 12);
     for (Eigen::Index i = 0; i < m_swarm->pointsX.cols(); ++i)
-        for (const auto& line : lines) {
-            QPolygonF poly;
-            for (int r : line)
-                if (r >= 0)
-                    poly << toScreen({m_swarm->pointsX(r, i), m_swarm->pointsY(r, i)});
-            p.drawPolyline(poly);
-        }
+        for (const auto& line : lines)
+            for (size_t k = 1; k < line.size(); ++k)
+                if (line[k - 1] >= 0 && line[k] >= 0)
+                    segments.push_back(
+                        QLineF(toScreen({m_swarm->pointsX(line[k - 1], i), m_swarm->pointsY(line[k - 1], i)}),
+                               toScreen({m_swarm->pointsX(line[k], i), m_swarm->pointsY(line[k], i)})));
+    p.setPen(QPen(ghost, 0));
+    p.setBrush(Qt::NoBrush);
+    p.drawLines(segments);
     // The swarm's best, strong, in red (the paper's Fig. 5).
     if (m_swarm->bestPointsX.size() == m_swarm->pointsX.rows())
         for (const auto& line : lines) {
