@@ -37,6 +37,7 @@ qt_add_library(gaitswarm_core STATIC
     gait/gaitreport.h gait/gaitreport.cpp
     io/fileio.h io/fileio.cpp
     io/jsonreader.h io/jsonreader.cpp
+    io/gaitcheck.h io/gaitcheck.cpp
     link/servomap.h link/servomap.cpp
     link/linkprotocol.h link/linkprotocol.cpp
     link/servounits.h link/servounits.cpp

@@ -16,10 +16,21 @@
 #include <vector>
 
 // Every heap allocation of the process goes through malloc (operator new and Eigen's aligned_malloc too), so the
-// test interposes malloc, calloc and realloc over glibc's own.
+// test interposes malloc, calloc and realloc over glibc's own. AddressSanitizer owns malloc itself (memory from
+// glibc's allocator, freed through ASan's, aborts), so under ASan nothing is interposed and every test skips, saying
+// why.
+#if defined(__SANITIZE_ADDRESS__)
+#define GS_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GS_UNDER_ASAN 1
+#endif
+#endif
+
 namespace {
 std::atomic<long long> g_allocations{0};
 }
+#ifndef GS_UNDER_ASAN
 extern "C" {
 void* __libc_malloc(size_t);
 void* __libc_calloc(size_t, size_t);
@@ -40,12 +51,21 @@ void* realloc(void* p, size_t n)
     return __libc_realloc(p, n);
 }
 }
+#endif
 
 using namespace gs;
 
 class TestAllocations : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    void init()
+    {
+#ifdef GS_UNDER_ASAN
+        QSKIP("built with AddressSanitizer, which replaces malloc itself: the allocation counter cannot run here "
+              "(the release build runs it)");
+#endif
+    }
+
     void swarmStepsAndBatchFitnessAllocateNothing()
     {
         const auto model = makeModel(defaultRobot(), Side::Left);

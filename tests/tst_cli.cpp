@@ -302,7 +302,7 @@ private Q_SLOTS:
         QTest::addRow("project over the walk")
             << QStringList{g, QStringLiteral("--out"), QStringLiteral("@TMP@/same.csv"),
                            QStringLiteral("--save-project"), QStringLiteral("@TMP@/same.csv")}
-            << "--save-project @TMP@/same.csv: must differ from --out";
+            << "--save-project @TMP@/same.csv: is the same file as --out @TMP@/same.csv";
         QTest::addRow("stray word") << QStringList{g, QStringLiteral("solve"), QStringLiteral("--out"),
                                                    QStringLiteral("@TMP@/x.csv")}
                                     << "unexpected argument \"solve\"";

@@ -87,8 +87,8 @@ private Q_SLOTS:
     void largeCountsRoundTrip()
     {
         Gait g = shortGait();
-        g.frames[0].evaluations = 3000000000LL;  // past 2^31: a long, hard run
-        g.quality.evaluations += 3000000000LL;
+        g.quality.evaluations += 3000000000LL - g.frames[0].evaluations;  // the report agrees with its frames
+        g.frames[0].evaluations = 3000000000LL;                           // past 2^31: a long, hard run
         const GaitLoad l = parseGaitJson(QJsonDocument(gaitToJson(g)).toJson(), QStringLiteral("big.json"));
         QVERIFY2(l.gait, qPrintable(l.error));
         QCOMPARE(l.gait->frames[0].evaluations, 3000000000LL);

@@ -5,14 +5,22 @@
 #include "cli/fieldoptions.h"
 #include "gait/gaitfields.h"
 #include "gait/gaitreport.h"
+#include "io/fileio.h"
+#include "io/gaitcheck.h"
 #include "io/gaitfile.h"
 #include "io/projectfile.h"
 #include "io/robotfile.h"
 #include "kinematics/modelfactory.h"
 
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QTextStream>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <thread>
 
 namespace gs::cli {
 
@@ -49,12 +57,91 @@ Project projectFrom(const QCommandLineParser& p)
                 lines << formatErrors({{x.path.mid(6), x.value, x.reason}}, p.value(QStringLiteral("robot")));
             else if (x.path.startsWith(QLatin1String("robot.")) && p.isSet(QStringLiteral("project")))
                 lines << formatErrors({x}, p.value(QStringLiteral("project")));
+            else if (p.isSet(QStringLiteral("robot")) || p.isSet(QStringLiteral("project")))
+                // A gait value refused for the robot's sake: name where the value and the robot come from.
+                lines << QStringLiteral("%1: %2 (robot from %3)")
+                             .arg(p.isSet(QStringLiteral("project")) ? p.value(QStringLiteral("project"))
+                                                                     : QStringLiteral("the built-in project"),
+                                  formatError(x),
+                                  p.isSet(QStringLiteral("robot")) ? p.value(QStringLiteral("robot"))
+                                                                   : QStringLiteral("the project"));
             else
                 lines << formatError(x);
         }
         throw BadInput{lines.join(u'\n')};
     }
     return pr;
+}
+
+/// Refuses, before any work, a walk of more frames than a gait file may hold (kMaxGaitFrames, docs/limits.md).
+void checkWorkBound(const Project& pr)
+{
+    const long long frames = gaitFrameCount(pr.robot, pr.gait);
+    if (frames > kMaxGaitFrames)
+        throw BadInput{QStringLiteral("the walk would have %1 frames, more than the %2 a gait may have: fewer --steps, "
+                                      "a lower --rate or a shorter --period")
+                           .arg(frames)
+                           .arg(kMaxGaitFrames)};
+}
+
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);  // so the signal handler may store into it
+extern "C" void onGaitSigint(int) { g_interrupted.store(true); }
+
+struct Generated {
+    std::optional<Gait> gait;
+    int framesDone = 0, framesTotal = 0;
+};
+
+/// The walk, with progress on stderr once a second after the first second, and Ctrl-C cancelling it (checked
+/// every 20 ms by a watcher thread, so a long single solve stops too: the swarm polls the stop token).
+Generated generateInterruptible(const Project& pr)
+{
+    g_interrupted = false;
+    std::stop_source stop;
+    Generated out;
+    GaitControl c;
+    c.stop = stop.get_token();
+    QElapsedTimer clock;
+    clock.start();
+    qint64 shownAt = 0;
+    QTextStream err(stderr);
+    c.progress = [&](int done, int total) {
+        out.framesDone = done;
+        out.framesTotal = total;
+        if (const qint64 now = clock.elapsed(); now - shownAt >= 1000 && done < total) {
+            shownAt = now;
+            err << QStringLiteral("gait: frame %1 of %2 (%3%), %4 s (Ctrl-C cancels, writing nothing)\n")
+                       .arg(done)
+                       .arg(total)
+                       .arg(100.0 * done / total, 0, 'f', 0)
+                       .arg(now / 1000.0, 0, 'f', 0);
+            err.flush();
+        }
+    };
+    struct sigaction sa {
+    }, previous{};
+    sa.sa_handler = onGaitSigint;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, &previous);
+    std::jthread watcher([&](std::stop_token done) {
+        while (!done.stop_requested()) {
+            if (g_interrupted.load()) {
+                stop.request_stop();
+                return;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+    });
+    GaitOutcome o = generateGait(pr.robot, pr.gait, c);
+    watcher.request_stop();
+    watcher.join();
+    ::sigaction(SIGINT, &previous, nullptr);
+    if (!o.gait)
+        throw BadInput{o.error};
+    if (!g_interrupted)
+        out.gait = std::move(*o.gait);
+    return out;
 }
 
 Gait generate(const Project& pr)
@@ -95,16 +182,35 @@ int runGait(const QStringList& arguments)
     const QString suffix = QFileInfo(out).suffix().toLower();
     if (suffix != QLatin1String("csv") && suffix != QLatin1String("json"))
         throw BadInput{QStringLiteral("--out %1: the file must end in .csv or .json").arg(out)};
-    if (p.isSet(QStringLiteral("save-project")) &&
-        QFileInfo(p.value(QStringLiteral("save-project"))).absoluteFilePath() == QFileInfo(out).absoluteFilePath())
-        throw BadInput{
-            QStringLiteral("--save-project %1: must differ from --out").arg(p.value(QStringLiteral("save-project")))};
-    const Project pr = projectFrom(p);
+    // Every output checked before any work and any write: none may be an input, another output (after symlinks)
+    // or anything but a regular file, and each one's folder must exist.
+    std::vector<LabelledPath> inputs, outputs{{QStringLiteral("--out"), out}};
+    for (const char* name : {"project", "robot"})
+        if (p.isSet(QLatin1String(name)))
+            inputs.push_back({QStringLiteral("--") + QLatin1String(name), p.value(QLatin1String(name))});
+    if (suffix == QLatin1String("csv"))
+        outputs.push_back({QStringLiteral("--out's quality file"), gaitQualityPath(out)});
     if (p.isSet(QStringLiteral("save-project")))
-        if (const QString e = saveProjectFile(pr, p.value(QStringLiteral("save-project"))); !e.isEmpty())
-            throw BadInput{e};
-    const Gait g = generate(pr);
-    if (const QString e = saveGait(g, out); !e.isEmpty())
+        outputs.push_back({QStringLiteral("--save-project"), p.value(QStringLiteral("save-project"))});
+    if (const QString e = checkOutputs(inputs, outputs); !e.isEmpty())
+        throw BadInput{e};
+    const Project pr = projectFrom(p);
+    checkWorkBound(pr);
+    Generated generated = generateInterruptible(pr);
+    if (!generated.gait) {
+        QTextStream(stderr) << QStringLiteral("gaitswarm-cli: interrupted (Ctrl-C) after %1 of %2 frames: nothing "
+                                              "written, every file as it was\n")
+                                   .arg(generated.framesDone)
+                                   .arg(generated.framesTotal);
+        return ExitNotConverged;
+    }
+    const Gait& g = *generated.gait;
+    // The gait and the project replace what was there together, or not at all.
+    std::vector<OutputFile> files = gaitOutputFiles(g, out);
+    if (p.isSet(QStringLiteral("save-project")))
+        files.push_back({p.value(QStringLiteral("save-project")),
+                         QJsonDocument(projectToJson(pr)).toJson(QJsonDocument::Indented)});
+    if (const QString e = writeFilesAtomically(files); !e.isEmpty())
         throw BadInput{e};
     QTextStream o(stdout);
     if (p.isSet(QStringLiteral("json"))) {

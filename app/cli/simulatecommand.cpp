@@ -1,6 +1,7 @@
 #include "cli/simulatecommand.h"
 
 #include "cli/clioptions.h"
+#include "io/fileio.h"
 #include "io/gaitfile.h"
 #include "sim/simfile.h"
 #include "sim/simrobot.h"
@@ -175,6 +176,13 @@ int runSimulate(const QStringList& arguments)
     if (const QString e = settings.validate(); !e.isEmpty())
         throw BadInput{e.startsWith(QLatin1String("sim.friction")) ? QStringLiteral("--friction: ") + e : e};
     const QString gaitPath = p.value(QStringLiteral("gait"));
+    if (p.isSet(QStringLiteral("out"))) {  // before any work: never over an input, a device or a missing folder
+        std::vector<LabelledPath> inputs{{QStringLiteral("--gait"), gaitPath}};
+        if (p.isSet(QStringLiteral("robot")))
+            inputs.push_back({QStringLiteral("--robot"), p.value(QStringLiteral("robot"))});
+        if (const QString e = checkOutputs(inputs, {{QStringLiteral("--out"), out}}); !e.isEmpty())
+            throw BadInput{e};
+    }
     GaitLoad load = loadGaitJson(gaitPath);
     if (!load.gait)
         throw BadInput{load.error};

@@ -1,12 +1,13 @@
 // gaitswarm-render: a gait file (or the built-in walk) drawn to a PNG, without the designer window.
 
 #include "bipedpainter.h"
+#include "io/fileio.h"
 #include "io/gaitfile.h"
 #include "io/projectfile.h"
 
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QGuiApplication>
-#include <QSaveFile>
 #include <QTextStream>
 
 int main(int argc, char* argv[])
@@ -57,6 +58,14 @@ int main(int argc, char* argv[])
         return fail(QStringLiteral("--size %1: expected WxH with 200 <= W <= 8000, 150 <= H <= 8000")
                         .arg(p.value(QStringLiteral("size"))));
 
+    // The PNG never replaces the gait it draws, a device node or a folder; its folder must exist.
+    std::vector<gs::LabelledPath> inputs;
+    if (p.isSet(QStringLiteral("gait")))
+        inputs.push_back({QStringLiteral("--gait"), p.value(QStringLiteral("gait"))});
+    if (const QString e = gs::checkOutputs(inputs, {{QStringLiteral("--out"), p.value(QStringLiteral("out"))}});
+        !e.isEmpty())
+        return fail(e);
+
     gs::Gait gait;
     if (p.isSet(QStringLiteral("gait"))) {
         gs::GaitLoad l = gs::loadGaitJson(p.value(QStringLiteral("gait")));
@@ -72,9 +81,13 @@ int main(int argc, char* argv[])
     }
     const QImage img = gs::renderGait(gait, size, every);
     const QString out = p.value(QStringLiteral("out"));
-    QSaveFile f(out);
-    if (!f.open(QIODevice::WriteOnly) || !img.save(&f, "PNG") || !f.commit())
-        return fail(QStringLiteral("%1: cannot write: %2").arg(out, f.errorString()));
+    QByteArray png;
+    QBuffer buffer(&png);
+    if (!buffer.open(QIODevice::WriteOnly) || !img.save(&buffer, "PNG"))
+        return fail(QStringLiteral("%1: cannot write: the image could not be encoded as PNG").arg(out));
+    // Checked writes through QSaveFile: a short write (full disk, file size limit) leaves the old file as it was.
+    if (const QString e = gs::writeFileAtomically(out, png); !e.isEmpty())
+        return fail(e);
     QTextStream(stdout) << "written     " << out << '\n';
     return 0;
 }

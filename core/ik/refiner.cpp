@@ -29,7 +29,10 @@ void Refiner::resize()
     m_JtJ.resize(m_n, m_n);
     m_A.resize(m_n, m_n);
     m_cols.resize(m_n, 2 * m_n);
-    m_ldlt = Eigen::LDLT<Eigen::MatrixXd>(m_n);
+    // Sized by factorising an n x n identity: Eigen 3.4's LDLT(Index) constructor leaves m_info uninitialised, and
+    // moving such an object loads an invalid ComputationInfo (undefined behaviour, stopped by UBSan). compute()
+    // sets every member and allocates every buffer the solves reuse.
+    m_ldlt.compute(Eigen::MatrixXd::Identity(m_n, m_n));
 }
 
 double Refiner::costAt(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> r)

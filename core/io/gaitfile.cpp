@@ -2,6 +2,7 @@
 
 #include "base/units.h"
 #include "io/fileio.h"
+#include "io/gaitcheck.h"
 #include "io/jsonreader.h"
 #include "io/projectfile.h"
 #include "io/robotfile.h"
@@ -11,7 +12,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLocale>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <iterator>
@@ -133,13 +133,16 @@ QJsonObject gaitToJson(const Gait& gait)
             {QStringLiteral("frames"), frames}};
 }
 
-QString saveGait(const Gait& gait, const QString& path)
+std::vector<OutputFile> gaitOutputFiles(const Gait& gait, const QString& path, QString* error)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix == QLatin1String("json"))
-        return writeFileAtomically(path, QJsonDocument(gaitToJson(gait)).toJson(QJsonDocument::Indented));
-    if (suffix != QLatin1String("csv"))
-        return QStringLiteral("%1: unknown gait file type \"%2\" (expected .csv or .json)").arg(path, suffix);
+        return {{path, QJsonDocument(gaitToJson(gait)).toJson(QJsonDocument::Indented)}};
+    if (suffix != QLatin1String("csv")) {
+        if (error)
+            *error = QStringLiteral("%1: unknown gait file type \"%2\" (expected .csv or .json)").arg(path, suffix);
+        return {};
+    }
     QJsonObject report = qualityToJson(gait.quality);
     report.insert(QStringLiteral("format"), QStringLiteral("gaitswarm-gait-quality"));
     report.insert(QStringLiteral("version"), kGaitFormatVersion);
@@ -147,20 +150,19 @@ QString saveGait(const Gait& gait, const QString& path)
     report.insert(QStringLiteral("cancelled"), gait.cancelled);
     report.insert(QStringLiteral("robot"), gait.robot.name);
     report.insert(QStringLiteral("seed"), double(gait.parameters.ik.pso.seed));
-    // Both files are opened (and so checked writable) before either replaces what was there.
-    const QString sidecarPath = path + QStringLiteral(".quality.json");
-    QSaveFile csv(path), sidecar(sidecarPath);
-    if (!csv.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write: %2").arg(path, csv.errorString());
-    if (!sidecar.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write: %2").arg(sidecarPath, sidecar.errorString());
-    csv.write(gaitToCsv(gait));
-    sidecar.write(QJsonDocument(report).toJson(QJsonDocument::Indented));
-    if (!csv.commit())
-        return QStringLiteral("%1: cannot write: %2").arg(path, csv.errorString());
-    if (!sidecar.commit())
-        return QStringLiteral("%1: cannot write: %2").arg(sidecarPath, sidecar.errorString());
-    return QString();
+    return {{path, gaitToCsv(gait)}, {gaitQualityPath(path), QJsonDocument(report).toJson(QJsonDocument::Indented)}};
+}
+
+QString gaitQualityPath(const QString& csvPath) { return csvPath + QStringLiteral(".quality.json"); }
+
+QString saveGait(const Gait& gait, const QString& path)
+{
+    QString error;
+    const std::vector<OutputFile> files = gaitOutputFiles(gait, path, &error);
+    if (!error.isEmpty())
+        return error;
+    // Every file written in full before any replaces what was there (the CSV and its quality file together).
+    return writeFilesAtomically(files);
 }
 
 GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
@@ -328,6 +330,9 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
                QStringLiteral("the file holds %1 frames").arg(g.frames.size()));
     if (!r.ok())
         return {std::nullopt, r.error()};
+    // What the file claims, against what its robot, parameters, times and angles give (io/gaitcheck.h).
+    if (const QString e = checkGait(g, fileLabel); !e.isEmpty())
+        return {std::nullopt, e};
     return {g, QString()};
 }
 

@@ -7,6 +7,7 @@
 // Writes are atomic (QSaveFile).
 
 #include "gait/gaitgenerator.h"
+#include "io/fileio.h"
 
 #include <QJsonObject>
 #include <QString>
@@ -24,8 +25,14 @@ QByteArray gaitToCsv(const Gait& gait);
 QJsonObject qualityToJson(const QualityReport& q);
 QJsonObject gaitToJson(const Gait& gait);
 
-/// Writes FILE.csv (plus FILE.csv.quality.json) or FILE.json by the suffix. Empty on success.
+/// Writes FILE.csv (plus FILE.csv.quality.json) or FILE.json by the suffix. Empty on success; on a failure no
+/// file is replaced.
 QString saveGait(const Gait& gait, const QString& path);
+/// What saveGait() writes, for a caller that writes it together with other files; empty with `error` set for an
+/// unknown suffix.
+std::vector<OutputFile> gaitOutputFiles(const Gait& gait, const QString& path, QString* error = nullptr);
+/// FILE.csv's quality report: FILE.csv.quality.json.
+QString gaitQualityPath(const QString& csvPath);
 
 struct GaitLoad {
     std::optional<Gait> gait;
