@@ -49,3 +49,10 @@ set_tests_properties(core_has_no_gui PROPERTIES LABELS fast)
 gaitswarm_test(tst_render LABELS cli gui LIBS gaitswarm_widgets)
 add_dependencies(tst_render gaitswarm-render)
 target_compile_definitions(tst_render PRIVATE GAITSWARM_RENDER="$<TARGET_FILE:gaitswarm-render>")
+
+# Hostile inputs and a failing machine against both programs (devices, FIFOs, outputs over inputs, full disk,
+# size limits, read-only and vanished folders, SIGKILL, Ctrl-C).
+gaitswarm_test(tst_hostile LABELS cli slow)
+add_dependencies(tst_hostile gaitswarm-cli gaitswarm-render)
+target_compile_definitions(tst_hostile PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gaitswarm-cli>"
+                                               GAITSWARM_RENDER="$<TARGET_FILE:gaitswarm-render>")

@@ -105,11 +105,16 @@ Generated generateInterruptible(const Project& pr)
     QElapsedTimer clock;
     clock.start();
     qint64 shownAt = 0;
+    // Once a second; GAITSWARM_PROGRESS_MS sets another interval (the tests use a short one).
+    bool okInterval = false;
+    qint64 interval = qEnvironmentVariableIntValue("GAITSWARM_PROGRESS_MS", &okInterval);
+    if (!okInterval || interval < 1)
+        interval = 1000;
     QTextStream err(stderr);
     c.progress = [&](int done, int total) {
         out.framesDone = done;
         out.framesTotal = total;
-        if (const qint64 now = clock.elapsed(); now - shownAt >= 1000 && done < total) {
+        if (const qint64 now = clock.elapsed(); now - shownAt >= interval && done < total) {
             shownAt = now;
             err << QStringLiteral("gait: frame %1 of %2 (%3%), %4 s (Ctrl-C cancels, writing nothing)\n")
                        .arg(done)
