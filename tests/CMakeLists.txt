@@ -56,3 +56,6 @@ gaitswarm_test(tst_hostile LABELS cli slow)
 add_dependencies(tst_hostile gaitswarm-cli gaitswarm-render)
 target_compile_definitions(tst_hostile PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gaitswarm-cli>"
                                                GAITSWARM_RENDER="$<TARGET_FILE:gaitswarm-render>")
+
+# 200 seeded random valid projects, each walk checked by an independent FK, its report recomputed, its files read back.
+gaitswarm_test(tst_randomwalks LABELS slow SOURCES support/bipedfk.h)
