@@ -408,7 +408,8 @@ private Q_SLOTS:
             const QByteArray bytes = QByteArray::fromHex(lines[k].mid(f[0].size() + 1).replace(' ', ""));
             QByteArray want;
             for (int j = 0; j < 6; ++j) {
-                const gs::ServoCalibration& c = gs::test::pwmRobot().calibration[size_t(j)];
+                const gs::ServoCalibration c =
+                    gs::test::pwmRobot().calibration[size_t(j)];  // a copy: the robot is a temporary
                 const double servo = (c.offsetRad + c.direction * gait.gait->frames[size_t(k)].angles[j]) * 180 / M_PI;
                 want +=
                     "#" + QByteArray::number(j) + "P" + QByteArray::number(int(std::round(500 + servo * 2000 / 180)));
@@ -607,7 +608,7 @@ private Q_SLOTS:
         QVERIFY2(angles.size() == 6, (r.out + r.err).constData());
         QCOMPARE(o.value(QLatin1String("joints")).toArray().at(0).toString(), QStringLiteral("left_hip"));
         for (int j = 0; j < 6; ++j) {
-            const gs::ServoCalibration& c = gs::test::pwmRobot().calibration[size_t(j)];
+            const gs::ServoCalibration c = gs::test::pwmRobot().calibration[size_t(j)];
             const double servo = (1000 + 100 * j - 500) * 180.0 / 2000.0;
             const double joint = (servo - c.offsetRad * 180 / M_PI) / c.direction;
             QVERIFY2(std::abs(angles.at(j).toDouble() - joint) < 1e-9, qPrintable(QString::number(j)));

@@ -251,7 +251,7 @@ private Q_SLOTS:
             << "gaits need a biped";
         QTest::addRow("a billion particles")
             << QByteArray("\"seed\": 1") << QByteArray("\"seed\": 1, \"particles\": 1000000000")
-            << "pso.particles = 1000000000: must lie in [1, 100000]";
+            << "pso.particles = 1000000000: must lie in [1, 1000]";
         QTest::addRow("torso pitch as written")
             << QByteArray("\"torso_pitch_deg\": 0") << QByteArray("\"torso_pitch_deg\": 61")
             << "gait.torso_pitch_deg = 61: must lie in [-60, 60] degrees";

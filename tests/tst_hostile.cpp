@@ -539,7 +539,7 @@ private Q_SLOTS:
             << QStringList{g, QStringLiteral("--project"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
             << QByteArray(
                    R"({"format":"gaitswarm-project","version":1,"robot":"default","pso":{"angle_tolerance_deg":-1e-13}})")
-            << "pso.angle_tolerance_deg = -1e-13: must be > 0 degrees";
+            << "pso.angle_tolerance_deg = -1e-13: must lie in [1e-10, 90] degrees";
         QTest::addRow("control characters escaped")
             << QStringList{g, QStringLiteral("--project"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
             << QByteArray("{\"format\":\"gaitswarm-project\",\"version\":1,\"robot\":\"default\",\"pso\":{\"topology\":"

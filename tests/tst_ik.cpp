@@ -308,8 +308,8 @@ private Q_SLOTS:
     {
         const auto model = twoLink(-180, 180, -180, 180);
         IkSettings s;
-        s.pso.stallIterations = 0;  // an unreachable target would otherwise stall out
-        s.pso.maxIterations = 1000000;
+        s.pso.stallIterations = 0;     // an unreachable target would otherwise stall out
+        s.pso.maxIterations = 100000;  // the bound; cancelled at 50
         IkSolver solver(model, s);
         std::stop_source source;
         PsoControl c;

@@ -38,7 +38,7 @@ SolveRequest endless()
 {
     SolveRequest r = request({5.0, 0.0});
     r.settings.pso.stallIterations = 0;
-    r.settings.pso.maxIterations = 100000000;
+    r.settings.pso.maxIterations = 100000;  // the bound: seconds of work, cancelled long before
     r.settings.refine = false;
     return r;
 }

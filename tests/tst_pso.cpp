@@ -256,7 +256,7 @@ private Q_SLOTS:
         }
         {  // time budget
             TestFunction f(TestFunction::Rastrigin, 8, -5, 5);
-            PsoSettings s = settings(50, 100000000, 1);
+            PsoSettings s = settings(50, 100000, 1);
             s.timeBudgetMs = 60;
             const PsoResult r = Swarm(f, s).run();
             QCOMPARE(r.reason, StopReason::TimeBudget);
@@ -276,7 +276,7 @@ private Q_SLOTS:
     void cancelledFromAnotherThread()
     {
         TestFunction f(TestFunction::Rastrigin, 8, -5, 5);
-        PsoSettings s = settings(50, 100000000, 1);
+        PsoSettings s = settings(50, 100000, 1);
         Swarm swarm(f, s);
         std::stop_source source;
         PsoControl c;
@@ -292,7 +292,7 @@ private Q_SLOTS:
         canceller.join();
         QCOMPARE(r.reason, StopReason::Cancelled);
         QVERIFY(r.iterations >= 20);
-        QVERIFY(r.iterations < 100000000);
+        QVERIFY(r.iterations < 100000);
         QCOMPARE(r.best.size(), 8);  // the best so far is still returned
     }
 
