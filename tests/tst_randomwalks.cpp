@@ -27,6 +27,7 @@ using namespace gs;
 namespace {
 
 constexpr int kWalks = 200;
+constexpr int kBatches = 8;
 constexpr std::uint64_t kBaseSeed = 20261213;
 constexpr double kWalkSeconds = 30.0;  ///< a walk taking longer is a hang
 
@@ -115,12 +116,21 @@ QString describe(std::uint64_t seed, const Project& p)
 class TestRandomWalks : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    /// Eight batches of 25 walks (each test function stays well inside Qt Test's 300 s watchdog under ASan).
+    void randomValidProjectsWalkHonestly_data()
+    {
+        QTest::addColumn<int>("batch");
+        for (int b = 0; b < kBatches; ++b)
+            QTest::addRow("walks %d-%d", b * kWalks / kBatches, (b + 1) * kWalks / kBatches - 1) << b;
+    }
     void randomValidProjectsWalkHonestly()
     {
+        QFETCH(int, batch);
         QTemporaryDir dir;
         int walks = 0, redraws = 0, framesChecked = 0, converged = 0;
         double slowest = 0.0;
-        for (std::uint64_t seed = kBaseSeed; walks < kWalks; ++seed) {
+        // Seeds kBaseSeed + 1000 * batch + k: each batch draws its own walks, each walk its own generator.
+        for (std::uint64_t seed = kBaseSeed + 1000 * std::uint64_t(batch); walks < kWalks / kBatches; ++seed) {
             Draw d{std::mt19937_64(seed)};
             const Project p = randomProject(d);
             if (!validate(p.robot).empty() || !p.gait.validateFor(p.robot).empty()) {
@@ -128,7 +138,7 @@ private Q_SLOTS:
                 if (redraws <= 3)
                     qInfo("redrawn: %s", qPrintable(formatErrors(validate(p.robot)) + u' ' +
                                                     formatErrors(p.gait.validateFor(p.robot))));
-                QVERIFY2(redraws < kWalks, "most draws are invalid: the generator is wrong");
+                QVERIFY2(redraws < kWalks / kBatches, "most draws are invalid: the generator is wrong");
                 continue;
             }
             ++walks;
