@@ -518,6 +518,28 @@ private Q_SLOTS:
         QCOMPARE(snapshot(dir.path()), before);
     }
 
+    /// A walk whose settings make it endless stops at the walk's evaluation bound, says so and writes nothing
+    /// (the bound lowered through GAITSWARM_WALK_EVALUATIONS so the test takes a second, not half an hour).
+    void aWalkOverItsEvaluationBoundWritesNothing()
+    {
+        QTemporaryDir dir;
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("GAITSWARM_WALK_EVALUATIONS"), QStringLiteral("2000000"));
+        p.setProcessEnvironment(env);
+        p.start(kCli, {QStringLiteral("gait"), QStringLiteral("--particles"), QStringLiteral("100"),
+                       QStringLiteral("--iterations"), QStringLiteral("2000"), QStringLiteral("--stall"),
+                       QStringLiteral("0"), QStringLiteral("--tolerance"), QStringLiteral("1e-12"),
+                       QStringLiteral("--no-refine"), QStringLiteral("--out"), dir.filePath(QStringLiteral("w.json"))});
+        QVERIFY(p.waitForFinished(120000));
+        const QByteArray err = p.readAllStandardError();
+        QCOMPARE(p.exitCode(), 2);
+        QVERIFY2(err.contains("the walk needed more than 2000000 evaluations (the bound of a walk)") &&
+                     err.contains("nothing written"),
+                 err.constData());
+        QVERIFY(QDir(dir.path()).isEmpty());
+    }
+
     // ---- messages --------------------------------------------------------------------------------------------
 
     void messagesSayWhatIsWrong_data()

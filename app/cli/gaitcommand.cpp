@@ -20,6 +20,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <thread>
 
 namespace gs::cli {
@@ -88,9 +89,15 @@ std::atomic<bool> g_interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free);  // so the signal handler may store into it
 extern "C" void onGaitSigint(int) { g_interrupted.store(true); }
 
+/// The most forward-kinematics evaluations a walk may spend, all frames together (RELIABILITY.md: the measured
+/// worst case). A walk that needs more stops there and writes nothing.
+constexpr long long kMaxGaitEvaluations = 2000000000LL;
+
 struct Generated {
     std::optional<Gait> gait;
     int framesDone = 0, framesTotal = 0;
+    long long evaluations = 0;
+    bool overBudget = false;
 };
 
 /// The walk, with progress on stderr once a second after the first second, and Ctrl-C cancelling it (checked
@@ -124,8 +131,21 @@ Generated generateInterruptible(const Project& pr)
             err.flush();
         }
     };
-    struct sigaction sa {
-    }, previous{};
+    // GAITSWARM_WALK_EVALUATIONS may lower the bound (never raise it): the tests reach it in a second.
+    bool okBudget = false;
+    long long budget = qEnvironmentVariable("GAITSWARM_WALK_EVALUATIONS").toLongLong(&okBudget);
+    if (!okBudget || budget < 1 || budget > kMaxGaitEvaluations)
+        budget = kMaxGaitEvaluations;
+    c.onFrame = [&, budget](const GaitFrame& f, int, int) {
+        out.evaluations += f.evaluations;
+        if (out.evaluations > budget && !out.overBudget) {
+            out.overBudget = true;
+            stop.request_stop();
+        }
+    };
+    struct sigaction sa;
+    struct sigaction previous;
+    std::memset(&sa, 0, sizeof sa);
     sa.sa_handler = onGaitSigint;
     sigemptyset(&sa.sa_mask);
     ::sigaction(SIGINT, &sa, &previous);
@@ -144,6 +164,13 @@ Generated generateInterruptible(const Project& pr)
     ::sigaction(SIGINT, &previous, nullptr);
     if (!o.gait)
         throw BadInput{o.error};
+    if (out.overBudget)
+        throw BadInput{QStringLiteral("the walk needed more than %1 evaluations (the bound of a walk) after %2 of %3 "
+                                      "frames: nothing written; fewer --particles or --iterations, a larger "
+                                      "--tolerance, or fewer frames")
+                           .arg(budget)
+                           .arg(out.framesDone)
+                           .arg(out.framesTotal)};
     if (!g_interrupted)
         out.gait = std::move(*o.gait);
     return out;
