@@ -15,7 +15,8 @@ option(GAITSWARM_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" 
 
 if(GAITSWARM_SANITIZE)
   # Every target of this tree, so a report in core/ found through a test or the CLI stops the run (RELIABILITY.md).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -O1: a third less build time than -O3 for the second tree CI builds, and the usual level for ASan reports.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
@@ -27,6 +28,20 @@ qt_standard_project_setup()
 add_library(gaitswarm_warnings INTERFACE)
 target_compile_options(gaitswarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+if(GAITSWARM_FUZZ)
+  # A tree of its own (RELIABILITY.md): the core and the libFuzzer targets only, all instrumented for coverage and
+  # checked by ASan and UBSan.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GAITSWARM_FUZZ needs clang for libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(core)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
@@ -34,9 +49,6 @@ add_subdirectory(app)
 if(GAITSWARM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(GAITSWARM_FUZZ)
-  add_subdirectory(tests/fuzz)
 endif()
 if(GAITSWARM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
