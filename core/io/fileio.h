@@ -15,8 +15,9 @@
 
 namespace gs {
 
-/// The largest file a reader takes: 256 MiB (a 100-step gait at 200 Hz in JSON is about 60 MB).
-inline constexpr qint64 kMaxFileBytes = qint64(256) << 20;
+/// The largest file a reader takes: 512 MiB. The largest gait (kMaxGaitFrames, 200000 frames) is about 275 MB in
+/// JSON (1.4 kB a frame), so every gait the programs write reads back (tst_gaitfile checks the margin).
+inline constexpr qint64 kMaxFileBytes = qint64(512) << 20;
 
 /// Empty on success (then `data` holds the file), otherwise "path: cannot read: reason". Paths starting with ":/"
 /// are Qt resources.

@@ -11,8 +11,9 @@
 
 namespace gs {
 
-/// The most frames a gait may have (generated or read): 200000, 1000 s at 200 Hz. A gait JSON file holds about
-/// 1.1 kB a frame, so the largest gait file stays under the 256 MiB a reader takes (kMaxFileBytes).
+/// The most frames a gait may have (generated or read): 200000, 1000 s at 200 Hz (the simulator's limit too). A gait
+/// JSON file holds about 1.4 kB a frame, so the largest gait file (275 MB) stays under the 512 MiB a reader takes
+/// (kMaxFileBytes).
 inline constexpr int kMaxGaitFrames = 200000;
 
 /// Frames a complete walk of these parameters has: its duration times the rate, plus the first frame.
