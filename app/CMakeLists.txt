@@ -5,6 +5,7 @@ qt_add_executable(gaitswarm-cli
     cli/fieldoptions.h cli/fieldoptions.cpp
     cli/fieldscommand.h cli/fieldscommand.cpp
     cli/solvecommand.h cli/solvecommand.cpp
+    cli/interrupt.h cli/interrupt.cpp
     cli/gaitcommand.h cli/gaitcommand.cpp
     cli/linkoptions.h cli/linkoptions.cpp
     cli/streamcommand.h cli/streamcommand.cpp

@@ -3,6 +3,7 @@
 #include "base/units.h"
 #include "cli/clioptions.h"
 #include "cli/fieldoptions.h"
+#include "cli/interrupt.h"
 #include "gait/gaitfields.h"
 #include "gait/gaitreport.h"
 #include "io/fileio.h"
@@ -12,16 +13,9 @@
 #include "io/robotfile.h"
 #include "kinematics/modelfactory.h"
 
-#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QTextStream>
-
-#include <atomic>
-#include <chrono>
-#include <csignal>
-#include <cstring>
-#include <thread>
 
 namespace gs::cli {
 
@@ -85,10 +79,6 @@ void checkWorkBound(const Project& pr)
                            .arg(kMaxGaitFrames)};
 }
 
-std::atomic<bool> g_interrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free);  // so the signal handler may store into it
-extern "C" void onGaitSigint(int) { g_interrupted.store(true); }
-
 /// The most forward-kinematics evaluations a walk may spend, all frames together (RELIABILITY.md: the measured
 /// worst case). A walk that needs more stops there and writes nothing.
 constexpr long long kMaxGaitEvaluations = 2000000000LL;
@@ -96,82 +86,50 @@ constexpr long long kMaxGaitEvaluations = 2000000000LL;
 struct Generated {
     std::optional<Gait> gait;
     int framesDone = 0, framesTotal = 0;
-    long long evaluations = 0;
-    bool overBudget = false;
 };
 
-/// The walk, with progress on stderr once a second after the first second, and Ctrl-C cancelling it (checked
-/// every 20 ms by a watcher thread, so a long single solve stops too: the swarm polls the stop token).
+/// The walk, with progress on stderr and Ctrl-C cancelling it (cli/interrupt.h); nothing when interrupted.
 Generated generateInterruptible(const Project& pr)
 {
-    g_interrupted = false;
-    std::stop_source stop;
+    Interrupt interrupt(QStringLiteral("Ctrl-C cancels, writing nothing"));
     Generated out;
     GaitControl c;
-    c.stop = stop.get_token();
-    QElapsedTimer clock;
-    clock.start();
-    qint64 shownAt = 0;
-    // Once a second; GAITSWARM_PROGRESS_MS sets another interval (the tests use a short one).
-    bool okInterval = false;
-    qint64 interval = qEnvironmentVariableIntValue("GAITSWARM_PROGRESS_MS", &okInterval);
-    if (!okInterval || interval < 1)
-        interval = 1000;
-    QTextStream err(stderr);
+    c.stop = interrupt.token();
     c.progress = [&](int done, int total) {
         out.framesDone = done;
         out.framesTotal = total;
-        if (const qint64 now = clock.elapsed(); now - shownAt >= interval && done < total) {
-            shownAt = now;
-            err << QStringLiteral("gait: frame %1 of %2 (%3%), %4 s (Ctrl-C cancels, writing nothing)\n")
-                       .arg(done)
-                       .arg(total)
-                       .arg(100.0 * done / total, 0, 'f', 0)
-                       .arg(now / 1000.0, 0, 'f', 0);
-            err.flush();
-        }
+        if (done < total)
+            interrupt.progress(QStringLiteral("gait: frame %1 of %2 (%3%), %4 s")
+                                   .arg(done)
+                                   .arg(total)
+                                   .arg(100.0 * done / total, 0, 'f', 0)
+                                   .arg(interrupt.elapsedSeconds(), 0, 'f', 0));
     };
     // GAITSWARM_WALK_EVALUATIONS may lower the bound (never raise it): the tests reach it in a second.
     bool okBudget = false;
     long long budget = qEnvironmentVariable("GAITSWARM_WALK_EVALUATIONS").toLongLong(&okBudget);
     if (!okBudget || budget < 1 || budget > kMaxGaitEvaluations)
         budget = kMaxGaitEvaluations;
-    c.onFrame = [&, budget](const GaitFrame& f, int, int) {
-        out.evaluations += f.evaluations;
-        if (out.evaluations > budget && !out.overBudget) {
-            out.overBudget = true;
-            stop.request_stop();
+    long long evaluations = 0;
+    bool overBudget = false;
+    c.onFrame = [&](const GaitFrame& f, int, int) {
+        evaluations += f.evaluations;
+        if (evaluations > budget && !overBudget) {
+            overBudget = true;
+            interrupt.requestStop();
         }
     };
-    struct sigaction sa;
-    struct sigaction previous;
-    std::memset(&sa, 0, sizeof sa);
-    sa.sa_handler = onGaitSigint;
-    sigemptyset(&sa.sa_mask);
-    ::sigaction(SIGINT, &sa, &previous);
-    std::jthread watcher([&](std::stop_token done) {
-        while (!done.stop_requested()) {
-            if (g_interrupted.load()) {
-                stop.request_stop();
-                return;
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        }
-    });
     GaitOutcome o = generateGait(pr.robot, pr.gait, c);
-    watcher.request_stop();
-    watcher.join();
-    ::sigaction(SIGINT, &previous, nullptr);
     if (!o.gait)
         throw BadInput{o.error};
-    if (out.overBudget)
+    if (overBudget)
         throw BadInput{QStringLiteral("the walk needed more than %1 evaluations (the bound of a walk) after %2 of %3 "
                                       "frames: nothing written; fewer --particles or --iterations, a larger "
                                       "--tolerance, or fewer frames")
                            .arg(budget)
                            .arg(out.framesDone)
                            .arg(out.framesTotal)};
-    if (!g_interrupted)
+    if (!interrupt.interrupted())
         out.gait = std::move(*o.gait);
     return out;
 }

@@ -2,6 +2,7 @@
 
 #include "base/units.h"
 #include "cli/clioptions.h"
+#include "cli/interrupt.h"
 #include "ik/ikreport.h"
 #include "ik/iksolver.h"
 #include "kinematics/modelfactory.h"
@@ -101,7 +102,20 @@ int runSolve(const QStringList& arguments)
             QStringLiteral("nothing to solve: give --target X,Y (and --point NAME), --com X,Y or --angle NAME=DEG")};
 
     IkSolver solver(model, settings);
-    const IkResult r = solver.solve(goal);
+    // A solve at the bounds (1000 particles, 100000 iterations) takes minutes: progress on stderr, Ctrl-C stops it
+    // and the best so far is printed, flagged cancelled.
+    Interrupt interrupt(QStringLiteral("Ctrl-C stops it and prints the best so far"));
+    PsoControl control;
+    control.stop = interrupt.token();
+    const int budget = settings.pso.maxIterations;
+    control.onIteration = [&](int iteration, double best) {
+        interrupt.progress(QStringLiteral("solve: iteration %1 of at most %2, best cost %3, %4 s")
+                               .arg(iteration)
+                               .arg(budget)
+                               .arg(best, 0, 'g', 6)
+                               .arg(interrupt.elapsedSeconds(), 0, 'f', 0));
+    };
+    const IkResult r = solver.solve(goal, control);
     if (r.status == StopReason::InvalidInput)
         throw BadInput{r.message};
 
