@@ -518,6 +518,23 @@ private Q_SLOTS:
         QCOMPARE(snapshot(dir.path()), before);
     }
 
+    /// A solve at the bounds (minutes of work) shows progress and stops on Ctrl-C with the best so far, flagged.
+    void ctrlCStopsALongSolve()
+    {
+        QProcess p;
+        p.start(kCli, {QStringLiteral("solve"), QStringLiteral("--target"), QStringLiteral("5,5"),
+                       QStringLiteral("--particles"), QStringLiteral("1000"), QStringLiteral("--iterations"),
+                       QStringLiteral("100000"), QStringLiteral("--stall"), QStringLiteral("0")});
+        QVERIFY(p.waitForStarted());
+        QByteArray err;
+        QTRY_VERIFY_WITH_TIMEOUT((err += p.readAllStandardError()).contains("solve: iteration"), 20000);
+        ::kill(pid_t(p.processId()), SIGINT);
+        QVERIFY(p.waitForFinished(10000));
+        QCOMPARE(p.exitCode(), 1);
+        const QByteArray out = p.readAllStandardOutput();
+        QVERIFY2(out.contains("status      cancelled") && out.contains("residual"), out.constData());
+    }
+
     /// A walk whose settings make it endless stops at the walk's evaluation bound, says so and writes nothing
     /// (the bound lowered through GAITSWARM_WALK_EVALUATIONS so the test takes a second, not half an hour).
     void aWalkOverItsEvaluationBoundWritesNothing()
