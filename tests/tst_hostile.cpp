@@ -297,6 +297,21 @@ private Q_SLOTS:
         QCOMPARE(snapshot(d), before);  // nothing replaced, nothing new, no temporary
     }
 
+    /// stream's only output is its port: a gait or robot file given as the port is never written (a regular file
+    /// is not a terminal; the port fails to open and the file is as it was).
+    void aFileGivenAsThePortIsNeverWritten()
+    {
+        QTemporaryDir dir;
+        const QString g = dir.filePath(QStringLiteral("g.json"));
+        writeFile(g, m_gait);
+        const auto before = snapshot(dir.path());
+        const Run r = run(kCli, {QStringLiteral("stream"), QStringLiteral("--gait"), g, QStringLiteral("--port"), g,
+                                 QStringLiteral("--protocol"), QStringLiteral("dxl1")});
+        QVERIFY2(r.code == 1 || r.code == 2, r.err.constData());
+        QVERIFY2(r.err.contains("cannot open"), r.err.constData());
+        QCOMPARE(snapshot(dir.path()), before);
+    }
+
     // ---- a machine that fails part-way ----------------------------------------------------------------------
 
     /// Every writer under a file size limit smaller than its output: exit 2, why, the previous file as it was and
