@@ -10,6 +10,15 @@ endif()
 
 option(GAITSWARM_BUILD_TESTS "Build the Qt Test suites" ON)
 option(GAITSWARM_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark; KDL and pagmo2 for the peers)" OFF)
+option(GAITSWARM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (any report aborts)" OFF)
+option(GAITSWARM_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+
+if(GAITSWARM_SANITIZE)
+  # Every target of this tree, so a report in core/ found through a test or the CLI stops the run (RELIABILITY.md).
+  # -O1: a third less build time than -O3 for the second tree CI builds, and the usual level for ASan reports.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -18,6 +27,20 @@ qt_standard_project_setup()
 # Warnings for our own targets only (target-scoped, never CMAKE_CXX_FLAGS).
 add_library(gaitswarm_warnings INTERFACE)
 target_compile_options(gaitswarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+if(GAITSWARM_FUZZ)
+  # A tree of its own (RELIABILITY.md): the core and the libFuzzer targets only, all instrumented for coverage and
+  # checked by ASan and UBSan.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GAITSWARM_FUZZ needs clang for libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(core)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(widgets)

@@ -34,6 +34,7 @@ gaitswarm_test(tst_gait LABELS fast SOURCES support/bipedfk.h)
 gaitswarm_test(tst_allocations LABELS fast)
 gaitswarm_test(tst_gaitfile LABELS fast)
 gaitswarm_test(tst_keyframes LABELS fast SOURCES support/walkhash.h)
+gaitswarm_test(tst_fileio LABELS fast)
 gaitswarm_test(tst_sim LABELS fast)
 gaitswarm_test(tst_protocols LABELS fast)
 gaitswarm_test(tst_streamer LABELS slow SOURCES support/pty.h support/fakeservo.h LIBS util)
@@ -73,3 +74,12 @@ set_tests_properties(tst_plots_dpr2 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offs
 
 # Suites that measure real time on serial links (periods, latencies) run alone, never beside another suite.
 set_tests_properties(tst_streamer tst_cli tst_linkpanel PROPERTIES RUN_SERIAL TRUE)
+# Hostile inputs and a failing machine against both programs (devices, FIFOs, outputs over inputs, full disk,
+# size limits, read-only and vanished folders, SIGKILL, Ctrl-C).
+gaitswarm_test(tst_hostile LABELS cli slow)
+add_dependencies(tst_hostile gaitswarm-cli gaitswarm-render)
+target_compile_definitions(tst_hostile PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gaitswarm-cli>"
+                                               GAITSWARM_RENDER="$<TARGET_FILE:gaitswarm-render>")
+
+# 200 seeded random valid projects, each walk checked by an independent FK, its report recomputed, its files read back.
+gaitswarm_test(tst_randomwalks LABELS slow SOURCES support/bipedfk.h)

@@ -104,8 +104,8 @@ private Q_SLOTS:
     void largeCountsRoundTrip()
     {
         Gait g = shortGait();
-        g.frames[0].evaluations = 3000000000LL;  // past 2^31: a long, hard run
-        g.quality.evaluations += 3000000000LL;
+        g.quality.evaluations += 3000000000LL - g.frames[0].evaluations;  // the report agrees with its frames
+        g.frames[0].evaluations = 3000000000LL;                           // past 2^31: a long, hard run
         const GaitLoad l = parseGaitJson(QJsonDocument(gaitToJson(g)).toJson(), QStringLiteral("big.json"));
         QVERIFY2(l.gait, qPrintable(l.error));
         QCOMPARE(l.gait->frames[0].evaluations, 3000000000LL);
@@ -416,7 +416,7 @@ private Q_SLOTS:
             << "gaits need a biped";
         QTest::addRow("a billion particles")
             << QByteArray("\"seed\": 1") << QByteArray("\"seed\": 1, \"particles\": 1000000000")
-            << "pso.particles = 1000000000: must lie in [1, 100000]";
+            << "pso.particles = 1000000000: must lie in [1, 1000]";
         QTest::addRow("torso pitch as written")
             << QByteArray("\"torso_pitch_deg\": 0") << QByteArray("\"torso_pitch_deg\": 61")
             << "gait.torso_pitch_deg = 61: must lie in [-60, 60] degrees";

@@ -3,8 +3,11 @@
 #include "base/units.h"
 #include "cli/clioptions.h"
 #include "cli/fieldoptions.h"
+#include "cli/interrupt.h"
 #include "gait/gaitfields.h"
 #include "gait/gaitreport.h"
+#include "io/fileio.h"
+#include "io/gaitcheck.h"
 #include "io/gaitfile.h"
 #include "io/projectfile.h"
 #include "io/robotfile.h"
@@ -49,12 +52,86 @@ Project projectFrom(const QCommandLineParser& p)
                 lines << formatErrors({{x.path.mid(6), x.value, x.reason}}, p.value(QStringLiteral("robot")));
             else if (x.path.startsWith(QLatin1String("robot.")) && p.isSet(QStringLiteral("project")))
                 lines << formatErrors({x}, p.value(QStringLiteral("project")));
+            else if (p.isSet(QStringLiteral("robot")) || p.isSet(QStringLiteral("project")))
+                // A gait value refused for the robot's sake: name where the value and the robot come from.
+                lines << QStringLiteral("%1: %2 (robot from %3)")
+                             .arg(p.isSet(QStringLiteral("project")) ? p.value(QStringLiteral("project"))
+                                                                     : QStringLiteral("the built-in project"),
+                                  formatError(x),
+                                  p.isSet(QStringLiteral("robot")) ? p.value(QStringLiteral("robot"))
+                                                                   : QStringLiteral("the project"));
             else
                 lines << formatError(x);
         }
         throw BadInput{lines.join(u'\n')};
     }
     return pr;
+}
+
+/// Refuses, before any work, a walk of more frames than a gait file may hold (kMaxGaitFrames, docs/limits.md).
+void checkWorkBound(const Project& pr)
+{
+    const long long frames = gaitFrameCount(pr.robot, pr.gait);
+    if (frames > kMaxGaitFrames)
+        throw BadInput{QStringLiteral("the walk would have %1 frames, more than the %2 a gait may have: fewer --steps, "
+                                      "a lower --rate or a shorter --period")
+                           .arg(frames)
+                           .arg(kMaxGaitFrames)};
+}
+
+/// The most forward-kinematics evaluations a walk may spend, all frames together (RELIABILITY.md: the measured
+/// worst case). A walk that needs more stops there and writes nothing.
+constexpr long long kMaxGaitEvaluations = 2000000000LL;
+
+struct Generated {
+    std::optional<Gait> gait;
+    int framesDone = 0, framesTotal = 0;
+};
+
+/// The walk, with progress on stderr and Ctrl-C cancelling it (cli/interrupt.h); nothing when interrupted.
+Generated generateInterruptible(const Project& pr)
+{
+    Interrupt interrupt(QStringLiteral("Ctrl-C cancels, writing nothing"));
+    Generated out;
+    GaitControl c;
+    c.stop = interrupt.token();
+    c.progress = [&](int done, int total) {
+        out.framesDone = done;
+        out.framesTotal = total;
+        if (done < total)
+            interrupt.progress(QStringLiteral("gait: frame %1 of %2 (%3%), %4 s")
+                                   .arg(done)
+                                   .arg(total)
+                                   .arg(100.0 * done / total, 0, 'f', 0)
+                                   .arg(interrupt.elapsedSeconds(), 0, 'f', 0));
+    };
+    // GAITSWARM_WALK_EVALUATIONS may lower the bound (never raise it): the tests reach it in a second.
+    bool okBudget = false;
+    long long budget = qEnvironmentVariable("GAITSWARM_WALK_EVALUATIONS").toLongLong(&okBudget);
+    if (!okBudget || budget < 1 || budget > kMaxGaitEvaluations)
+        budget = kMaxGaitEvaluations;
+    long long evaluations = 0;
+    bool overBudget = false;
+    c.onFrame = [&](const GaitFrame& f, int, int) {
+        evaluations += f.evaluations;
+        if (evaluations > budget && !overBudget) {
+            overBudget = true;
+            interrupt.requestStop();
+        }
+    };
+    GaitOutcome o = generateGait(pr.robot, pr.gait, c);
+    if (!o.gait)
+        throw BadInput{o.error};
+    if (overBudget)
+        throw BadInput{QStringLiteral("the walk needed more than %1 evaluations (the bound of a walk) after %2 of %3 "
+                                      "frames: nothing written; fewer --particles or --iterations, a larger "
+                                      "--tolerance, or fewer frames")
+                           .arg(budget)
+                           .arg(out.framesDone)
+                           .arg(out.framesTotal)};
+    if (!interrupt.interrupted())
+        out.gait = std::move(*o.gait);
+    return out;
 }
 
 Gait generate(const Project& pr)
@@ -95,16 +172,35 @@ int runGait(const QStringList& arguments)
     const QString suffix = QFileInfo(out).suffix().toLower();
     if (suffix != QLatin1String("csv") && suffix != QLatin1String("json"))
         throw BadInput{QStringLiteral("--out %1: the file must end in .csv or .json").arg(out)};
-    if (p.isSet(QStringLiteral("save-project")) &&
-        QFileInfo(p.value(QStringLiteral("save-project"))).absoluteFilePath() == QFileInfo(out).absoluteFilePath())
-        throw BadInput{
-            QStringLiteral("--save-project %1: must differ from --out").arg(p.value(QStringLiteral("save-project")))};
-    const Project pr = projectFrom(p);
+    // Every output checked before any work and any write: none may be an input, another output (after symlinks)
+    // or anything but a regular file, and each one's folder must exist.
+    std::vector<LabelledPath> inputs, outputs{{QStringLiteral("--out"), out}};
+    for (const char* name : {"project", "robot"})
+        if (p.isSet(QLatin1String(name)))
+            inputs.push_back({QStringLiteral("--") + QLatin1String(name), p.value(QLatin1String(name))});
+    if (suffix == QLatin1String("csv"))
+        outputs.push_back({QStringLiteral("--out's quality file"), gaitQualityPath(out)});
     if (p.isSet(QStringLiteral("save-project")))
-        if (const QString e = saveProjectFile(pr, p.value(QStringLiteral("save-project"))); !e.isEmpty())
-            throw BadInput{e};
-    const Gait g = generate(pr);
-    if (const QString e = saveGait(g, out); !e.isEmpty())
+        outputs.push_back({QStringLiteral("--save-project"), p.value(QStringLiteral("save-project"))});
+    if (const QString e = checkOutputs(inputs, outputs); !e.isEmpty())
+        throw BadInput{e};
+    const Project pr = projectFrom(p);
+    checkWorkBound(pr);
+    Generated generated = generateInterruptible(pr);
+    if (!generated.gait) {
+        QTextStream(stderr) << QStringLiteral("gaitswarm-cli: interrupted (Ctrl-C) after %1 of %2 frames: nothing "
+                                              "written, every file as it was\n")
+                                   .arg(generated.framesDone)
+                                   .arg(generated.framesTotal);
+        return ExitNotConverged;
+    }
+    const Gait& g = *generated.gait;
+    // The gait and the project replace what was there together, or not at all.
+    std::vector<OutputFile> files = gaitOutputFiles(g, out);
+    if (p.isSet(QStringLiteral("save-project")))
+        files.push_back({p.value(QStringLiteral("save-project")),
+                         QJsonDocument(projectToJson(pr)).toJson(QJsonDocument::Indented)});
+    if (const QString e = writeFilesAtomically(files); !e.isEmpty())
         throw BadInput{e};
     QTextStream o(stdout);
     if (p.isSet(QStringLiteral("json"))) {
