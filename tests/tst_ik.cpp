@@ -54,6 +54,7 @@ public:
     {
         m_inner->evaluate(q, ws);
     }
+    double lengthScale() const override { return m_inner->lengthScale(); }
 
 private:
     std::shared_ptr<const ChainModel> m_inner;

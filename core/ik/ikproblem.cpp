@@ -51,7 +51,8 @@ QString IkProblem::setGoal(const IkGoal& goal)
 {
     m_pointRows.clear();
     m_angleRows.clear();
-    m_weightSum = 0.0;
+    m_pointWeightSum = 0.0;
+    m_angleWeightSum = 0.0;
     if (goal.points.empty() && goal.angles.empty())
         return QStringLiteral("the goal has no target: give at least one point or angle");
     for (const PointTarget& p : goal.points) {
@@ -69,7 +70,7 @@ QString IkProblem::setGoal(const IkGoal& goal)
         if (row == m_model->comIndex() && !(m_model->totalMass() > 0.0))
             return QStringLiteral("a centre-of-mass target needs a robot with mass (this one has none)");
         m_pointRows.push_back(row);
-        m_weightSum += p.weight;
+        m_pointWeightSum += p.weight;
     }
     for (const AngleTarget& a : goal.angles) {
         const int row = m_model->angleIndex(a.angle);
@@ -81,7 +82,7 @@ QString IkProblem::setGoal(const IkGoal& goal)
         if (!std::isfinite(a.weight) || a.weight <= 0.0)
             return QStringLiteral("weight of angle \"%1\" is %2: it must be > 0").arg(a.angle).arg(a.weight);
         m_angleRows.push_back(row);
-        m_weightSum += a.weight;
+        m_angleWeightSum += a.weight;
     }
     if (!std::isfinite(goal.referenceWeight) || goal.referenceWeight < 0.0)
         return QStringLiteral("reference weight is %1: it must be >= 0").arg(goal.referenceWeight);

@@ -74,8 +74,16 @@ public:
 
     bool withinTolerance(const GoalErrors& e) const { return e.point <= m_tol && e.angle <= m_angleTol; }
     bool hasPull() const { return m_goal.referenceWeight > 0.0; }
-    /// Sum of the goal's point and angle weights (the targets' cost of a pose with every error = 1).
-    double weightSum() const { return m_weightSum; }
+    /// The model's length scale, m (KinematicModel::lengthScale()).
+    double lengthScale() const { return m_model->lengthScale(); }
+    /// The targets' cost of a pose whose every point misses by `fraction` times the length scale and every angle by
+    /// `fraction` rad: fraction^2 (L^2 * sum of point weights + sum of angle weights). Scales with the robot as the
+    /// cost does, so thresholds made from it are scale-free.
+    double costAtRelativeError(double fraction) const
+    {
+        const double l = lengthScale();
+        return fraction * fraction * (l * l * m_pointWeightSum + m_angleWeightSum);
+    }
 
     long long evaluationCount() const { return m_evalCount; }
     void resetEvaluationCount() { m_evalCount = 0; }
@@ -95,7 +103,7 @@ private:
     IkGoal m_goal;
     std::vector<int> m_pointRows, m_angleRows;
     int m_residualSize = 0;
-    double m_weightSum = 0.0;
+    double m_pointWeightSum = 0.0, m_angleWeightSum = 0.0;
     double m_tol = 1e-6, m_angleTol = 1e-4;
     long long m_evalCount = 0;
     double m_satisfiableBelow = 0.0;

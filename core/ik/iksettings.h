@@ -9,13 +9,18 @@ namespace gs {
 /// (default 0: only an exact hit), and the status is still converged only within the tolerances.
 struct IkSettings {
     PsoSettings pso = defaultPso();
-    double tolerance = 1e-6;       ///< m: every point goal within this distance means converged
+    /// m: every point goal within this distance means converged. The one absolute length of the solver (the user's
+    /// accuracy): every other threshold is relative to the model's KinematicModel::lengthScale().
+    double tolerance = 1e-6;
     double angleTolerance = 1e-4;  ///< rad: every angle goal within this means converged
     /// Polish the swarm's best with bounded damped least squares (Levenberg-Marquardt inside the joint
     /// limits). On by default: see BENCHMARKS.md (pure PSO against PSO + refinement).
     bool refine = true;
-    double refineBelow = 0.02;  ///< m: refine once the targets' cost is under (refineBelow^2 * sum of weights)
-    int refineEvery = 5;        ///< at most one refinement per this many iterations
+    /// Refine once the swarm's best is this close to its targets, as a fraction of the model's length scale L:
+    /// its targets' cost under refineBelow^2 (L^2 * point weights + angle weights), i.e. every point within
+    /// refineBelow * L and every angle within refineBelow rad, on average. Scale-free.
+    double refineBelow = 0.13;
+    int refineEvery = 5;  ///< at most one refinement per this many iterations
     int refineMaxIterations = 40;
 
     /// IK defaults over the generic PSO ones, chosen by measurement (BENCHMARKS.md): a ring neighbourhood keeps the

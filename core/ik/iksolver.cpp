@@ -26,7 +26,7 @@ public:
         if (m_lastIteration >= 0 && swarm.iteration() - m_lastIteration < m_s.m_settings.refineEvery)
             return false;
         // Judged on the targets alone: a reference pull must not keep a nearly exact pose from refinement.
-        const double threshold = m_s.m_settings.refineBelow * m_s.m_settings.refineBelow * m_s.m_problem.weightSum();
+        const double threshold = m_s.m_problem.costAtRelativeError(m_s.m_settings.refineBelow);
         const double cost =
             m_s.m_problem.hasPull() ? m_s.m_problem.targetCostAt(swarm.bestPosition()) : swarm.bestFitness();
         if (cost > threshold)

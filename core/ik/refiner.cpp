@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gs {
 
@@ -75,10 +76,14 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
         jacobian(x);
         m_JtJ.noalias() = m_J.transpose() * m_J;
         m_g.noalias() = m_J.transpose() * m_r;
+        // Marquardt's scaling, with a floor relative to the largest curvature (a joint that moves nothing still
+        // gets a damped, finite step): scale-free, as J^T J scales with the robot's length squared.
+        const double largest = std::max(m_JtJ.diagonal().maxCoeff(), std::numeric_limits<double>::min());
+        const double floor = 1e-9 * largest;
         bool accepted = false;
         for (int tries = 0; tries < 12 && !accepted; ++tries) {
             m_A = m_JtJ;
-            m_A.diagonal() += lambda * (m_JtJ.diagonal().array() + 1e-9).matrix();
+            m_A.diagonal() += lambda * (m_JtJ.diagonal().array() + floor).matrix();
             Eigen::VectorXd& g = m_gMasked;
             g = -m_g;
             for (int j = 0; j < m_n; ++j) {
@@ -89,7 +94,7 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
                 if (atLow || atHigh) {  // hold this joint on its limit
                     m_A.row(j).setZero();
                     m_A.col(j).setZero();
-                    m_A(j, j) = 1.0;
+                    m_A(j, j) = largest;  // any positive value gives dx_j = 0; this one scales like the rest
                     g[j] = 0.0;
                 }
             }
@@ -108,7 +113,7 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
                 x = m_xTrial;
                 m_r = m_rTrial;
                 cost = trial;
-                lambda = std::max(lambda * 0.1, 1e-12);
+                lambda = std::max(lambda * 0.1, 1e-6);
                 accepted = true;
                 done = gain <= 1e-15 * cost;  // at a (possibly constrained) minimum
             } else {

@@ -53,6 +53,8 @@ BipedModel::BipedModel(BipedDescription description, Side stance, Eigen::Vector2
     addPointMasses(m_desc.pointMasses);
 }
 
+double BipedModel::lengthScale() const { return m_desc.thigh.length + m_desc.shank.length + m_desc.foot.ankleHeight; }
+
 void BipedModel::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorkspace& ws) const
 {
     const int st = m_stance == Side::Left ? 0 : 3;

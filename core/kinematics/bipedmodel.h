@@ -28,6 +28,8 @@ public:
     Eigen::Vector2d stanceFoot() const { return m_stanceFoot; }
 
     void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& q, BatchWorkspace& ws) const override;
+    /// The leg, m: thigh + shank + ankle height (the hip's height above the sole, standing straight).
+    double lengthScale() const override;
     /// Every point is a constant plus lengths along the six segment directions A_s (and their normals), and each
     /// A_s is linear in q: d p / d q = sum_s d p / d A_s * d A_s / d q.
     bool jacobian(const BatchWorkspace& ws, int col, const std::vector<int>& pointRows,

@@ -11,6 +11,7 @@ ChainModel::ChainModel(ChainDescription description)
         m_pointNames << l.joint.name;
         m_angleNames << l.joint.name + QStringLiteral("_abs");
         m_totalMass += l.mass;
+        m_reach += l.length;
     }
     m_pointNames << QStringLiteral("tip") << QStringLiteral("com");
     addPointMasses(m_desc.pointMasses);

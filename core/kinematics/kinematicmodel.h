@@ -46,6 +46,11 @@ public:
 
     double totalMass() const { return m_totalMass; }
 
+    /// The model's own length, m (> 0): what the solver's relative thresholds multiply, so that a robot and the
+    /// same robot scaled by k (targets scaled too) are solved alike. Each model documents its choice (a chain: the
+    /// sum of its link lengths, its reach; the biped: its leg, thigh + shank + ankle height). Scaled with the robot.
+    virtual double lengthScale() const = 0;
+
     /// Sizes `ws` for `particles` columns (allocates only when the size changes).
     void prepare(BatchWorkspace& ws, int particles) const;
 
