@@ -1,6 +1,7 @@
 // "The hot solver loop allocates nothing", measured: every operator new in this process is counted.
 
 #include "ik/ikproblem.h"
+#include "ik/iksolver.h"
 #include "ik/refiner.h"
 #include "io/projectfile.h"
 #include "io/robotfile.h"
@@ -87,6 +88,30 @@ private Q_SLOTS:
         const Refiner::Outcome o = refiner.refine(x, 40);
         QCOMPARE(g_allocations - before, 0LL);
         QVERIFY(o.residual < 1e-6);
+    }
+
+    void solveLoopAllocatesNothingPerIteration()
+    {
+        // A whole IK solve allocates its result (angles, achieved points) and nothing that grows with the work:
+        // a COM goal no pose can reach (and that the solver cannot prove so) keeps the swarm stepping and the
+        // refinement hook refining, trapping and skipping; 20 and 400 iterations must allocate the same.
+        const auto model = makeModel(defaultRobot(), Side::Left);
+        IkGoal goal;
+        goal.points = {{QStringLiteral("com"), {0.0, 0.3}}, {QStringLiteral("swing_foot"), {0.05, 0.02}}};
+        IkSettings s;
+        s.pso.stallIterations = 0;
+        long long counts[2] = {0, 0};
+        for (int k = 0; k < 2; ++k) {
+            s.pso.maxIterations = k == 0 ? 20 : 400;
+            IkSolver solver(model, s);
+            QCOMPARE(solver.solve(goal).iterations, s.pso.maxIterations);  // warm-up: the lazily made buffers
+            const long long before = g_allocations;
+            const IkResult r = solver.solve(goal);
+            counts[k] = g_allocations - before;
+            QCOMPARE(r.iterations, s.pso.maxIterations);
+            QVERIFY(r.refinements >= 2);
+        }
+        QCOMPARE(counts[1], counts[0]);
     }
 
     /// The physics check's step loop: once the feet have touched down (the engine pools its contacts), a walk's

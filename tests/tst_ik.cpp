@@ -107,6 +107,45 @@ private Q_SLOTS:
         qInfo("mean FK evaluations per solve: %.1f", double(evaluations) / targets);
     }
 
+    void refinementTriesDistinctParticlesBeforeTheSwarmSteps()
+    {
+        // A 3-link arm with limits: from the swarm's best initial particle the refinement sometimes ends in a local
+        // minimum with joints pinned on their limits. The next-best particles apart from it are tried at once, so
+        // no solve needs a swarm step; with one start only, the same targets wait for the swarm.
+        ChainDescription c;
+        const double lengths[3] = {0.3, 0.25, 0.15}, lo[3] = {-90, -150, -90}, hi[3] = {135, 0, 90};
+        for (int i = 0; i < 3; ++i)
+            c.links.push_back(
+                {lengths[i], 0.1, lengths[i] / 2, {QStringLiteral("j%1").arg(i), lo[i] * kDeg, hi[i] * kDeg}});
+        const auto model = std::make_shared<ChainModel>(c);
+        std::mt19937_64 rng(20240611);
+        std::vector<Eigen::Vector2d> targets;
+        for (int i = 0; i < 300; ++i) {
+            Eigen::VectorXd q(3);
+            for (int j = 0; j < 3; ++j)
+                q[j] = std::uniform_real_distribution<double>(lo[j] * kDeg, hi[j] * kDeg)(rng);
+            targets.push_back(model->pose(q).point(*model, QStringLiteral("tip")));
+        }
+        int stepped[2] = {0, 0}, multiStart = 0;
+        for (const int starts : {4, 1}) {
+            IkSettings s;
+            s.refineStarts = starts;
+            IkSolver solver(model, s);
+            for (size_t i = 0; i < targets.size(); ++i) {
+                solver.setSeed(std::uint64_t(i) + 1000);
+                const IkResult r = solver.solve(tipAt(targets[i]));
+                QVERIFY2(r.converged(), qPrintable(QStringLiteral("target %1, %2 starts").arg(i).arg(starts)));
+                QVERIFY(withinLimits(*model, r.angles));
+                QVERIFY((model->pose(r.angles).point(*model, QStringLiteral("tip")) - targets[i]).norm() <= 1e-6);
+                stepped[starts == 1] += r.iterations > 0;
+                multiStart += starts == 4 && r.iterations == 0 && r.refinements >= 2;
+            }
+        }
+        QVERIFY2(multiStart >= 3, qPrintable(QString::number(multiStart)));  // the later starts did land
+        QCOMPARE(stepped[0], 0);
+        QVERIFY2(stepped[1] >= 3, qPrintable(QString::number(stepped[1])));
+    }
+
     void unreachableGivesTrueResidual()
     {
         // No joint limits: the best effort points the straight arm at the target, |t| - (l1 + l2) short.

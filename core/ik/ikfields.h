@@ -6,7 +6,7 @@
 
 namespace gs {
 
-/// tolerance_m, angle_tolerance_deg, refine, refine_below, refine_every, refine_iterations.
+/// tolerance_m, angle_tolerance_deg, refine, refine_below, refine_starts, refine_every, refine_iterations.
 FieldTable<IkSettings> ikFields();
 
 }  // namespace gs

@@ -22,6 +22,7 @@ struct IkResult {
     double angleResidual = 0.0;  ///< rad: the largest angle-goal error
     double fitness = 0.0;
     int iterations = 0;
+    int restarts = 0;           ///< scatterings of the swarm after stalls
     long long evaluations = 0;  ///< forward-kinematics evaluations (particles, refinement, checks)
     int refinements = 0;
     double timeMs = 0.0;

@@ -18,8 +18,13 @@ struct IkSettings {
     bool refine = true;
     /// Refine once the swarm's best is this close to its targets, as a fraction of the model's length scale L:
     /// its targets' cost under refineBelow^2 (L^2 * point weights + angle weights), i.e. every point within
-    /// refineBelow * L and every angle within refineBelow rad, on average. Scale-free.
-    double refineBelow = 0.13;
+    /// refineBelow * L and every angle within refineBelow rad, on average. Scale-free. The default, 1, refines from
+    /// the first evaluation on nearly every goal: measured best (BENCHMARKS.md, section 1), the swarm's global search
+    /// chooses the starting points and takes over only when they all lead into local minima.
+    double refineBelow = 1.0;
+    /// When a swarm is new (the first evaluation, each restart): refinements from its best distinct particles, best
+    /// first, while each lands in a local minimum outside the tolerances.
+    int refineStarts = 4;
     int refineEvery = 5;  ///< at most one refinement per this many iterations
     int refineMaxIterations = 40;
 

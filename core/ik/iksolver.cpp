@@ -8,56 +8,6 @@
 
 namespace gs {
 
-/// Runs the local refinement between swarm iterations and once more before the swarm gives up.
-class IkSolver::Hook final : public SwarmHook {
-public:
-    explicit Hook(IkSolver& s)
-        : m_s(s)
-    {
-    }
-    int refinements = 0;
-    bool solved = false;  ///< a refinement met the tolerances: m_s.m_x holds that pose
-    double solvedFitness = 0.0;
-
-    bool afterIteration(Swarm& swarm) override
-    {
-        if (!m_s.m_settings.refine || !swarm.bestImprovedLastStep())
-            return false;
-        if (m_lastIteration >= 0 && swarm.iteration() - m_lastIteration < m_s.m_settings.refineEvery)
-            return false;
-        // Judged on the targets alone: a reference pull must not keep a nearly exact pose from refinement.
-        const double threshold = m_s.m_problem.costAtRelativeError(m_s.m_settings.refineBelow);
-        const double cost =
-            m_s.m_problem.hasPull() ? m_s.m_problem.targetCostAt(swarm.bestPosition()) : swarm.bestFitness();
-        if (cost > threshold)
-            return false;
-        return refineBest(swarm);
-    }
-    bool beforeGivingUp(Swarm& swarm) override
-    {
-        if (!m_s.m_settings.refine || m_lastIteration == swarm.iteration())
-            return false;
-        return refineBest(swarm);
-    }
-
-private:
-    bool refineBest(Swarm& swarm)
-    {
-        m_lastIteration = swarm.iteration();
-        ++refinements;
-        m_s.m_x = swarm.bestPosition();
-        const Refiner::Outcome o = m_s.m_refiner->refine(m_s.m_x, m_s.m_settings.refineMaxIterations);
-        solved = m_s.m_problem.withinTolerance({o.residual, o.angleResidual});
-        // With a reference pull the exact pose may score worse than the swarm's compromise; it is the answer
-        // all the same (targets first), and the swarm keeps searching from its own best otherwise.
-        solvedFitness = m_s.m_problem.hasPull() ? m_s.m_problem.fitnessAt(m_s.m_x) : o.fitness;
-        swarm.offerBest(m_s.m_x, solvedFitness, 0);
-        return solved;
-    }
-    IkSolver& m_s;
-    int m_lastIteration = -1;
-};
-
 IkSolver::IkSolver(std::shared_ptr<const KinematicModel> model, const IkSettings& settings)
     : m_model(std::move(model))
     , m_settings(settings)
@@ -66,7 +16,6 @@ IkSolver::IkSolver(std::shared_ptr<const KinematicModel> model, const IkSettings
 {
     m_problem.setTolerances(m_settings.tolerance, m_settings.angleTolerance);
     m_swarm = std::make_unique<Swarm>(m_problem, m_settings.pso);
-    m_x.resize(m_model->dof());
 }
 
 void IkSolver::setSeed(std::uint64_t seed)
@@ -115,11 +64,14 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
         r.message = error;
         return r;
     }
-    if (!m_refiner)
+    if (!m_refiner) {
         m_refiner = std::make_unique<Refiner>(m_problem);
+        m_hook = std::make_unique<RefinementHook>(m_problem, *m_refiner);
+    }
+    m_hook->reset(m_settings);
     m_problem.resetEvaluationCount();
 
-    Hook hook(*this);
+    RefinementHook& hook = *m_hook;
     PsoResult pr;
     if (control.onSnapshot) {  // the same control, with every particle's model points added to each snapshot
         PsoControl drawn = control;
@@ -137,10 +89,24 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
         pr = m_swarm->run(control, &hook, warmStart);
     }
 
-    r.angles = hook.solved ? m_x : pr.best;
-    r.fitness = hook.solved ? hook.solvedFitness : pr.bestFitness;
+    if (hook.solved()) {
+        r.angles = hook.solution();
+        r.fitness = hook.solutionFitness();
+    } else if (hook.bestTrapFitness() < pr.bestFitness) {  // a refinement's local minimum the swarm never beat
+        r.angles = hook.bestTrap();
+        r.fitness = hook.bestTrapFitness();
+    } else {
+        r.angles = pr.best;
+        r.fitness = pr.bestFitness;
+    }
+    if (!hook.solved() && m_settings.refine && pr.reason != StopReason::Cancelled) {
+        // The best effort, polished to its minimum: the search gave crawling refinements up early.
+        const Refiner::Outcome o = m_refiner->refine(r.angles, m_settings.refineMaxIterations, false);
+        r.fitness = m_problem.hasPull() ? m_problem.fitnessAt(r.angles) : o.fitness;
+    }
     r.iterations = pr.iterations;
-    r.refinements = hook.refinements;
+    r.restarts = pr.restarts;
+    r.refinements = hook.refinements();
     r.history = pr.history;
     const GoalErrors errors = m_problem.errorsAt(r.angles);
     r.residual = errors.point;

@@ -6,6 +6,7 @@
 #include "ik/ikproblem.h"
 #include "ik/ikresult.h"
 #include "ik/iksettings.h"
+#include "ik/refinementhook.h"
 #include "ik/refiner.h"
 #include "pso/swarm.h"
 
@@ -41,14 +42,13 @@ public:
     IkResult solve(const IkGoal& goal, const PsoControl& control = {}, const Eigen::VectorXd* warmStart = nullptr);
 
 private:
-    class Hook;
     std::shared_ptr<const KinematicModel> m_model;
     IkSettings m_settings;
     QString m_settingsError;
     IkProblem m_problem;
     std::unique_ptr<Swarm> m_swarm;
     std::unique_ptr<Refiner> m_refiner;
-    Eigen::VectorXd m_x;
+    std::unique_ptr<RefinementHook> m_hook;  ///< refers to m_refiner: made with it
 };
 
 }  // namespace gs

@@ -30,6 +30,7 @@ void Refiner::resize()
     m_JtJ.resize(m_n, m_n);
     m_A.resize(m_n, m_n);
     m_cols.resize(m_n, 2 * m_n);
+    m_held.resize(m_n);
     m_ldlt = Eigen::LDLT<Eigen::MatrixXd>(m_n);
 }
 
@@ -59,7 +60,7 @@ void Refiner::jacobian(const Eigen::Ref<const Eigen::VectorXd>& x)
     }
 }
 
-Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIterations)
+Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIterations, bool stopCrawling)
 {
     if (m_m != m_problem.residualSize() || m_n != m_problem.dimension())
         resize();  // the goal changed shape since construction
@@ -69,6 +70,11 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
     double cost = costAt(x, m_r);
     double lambda = 1e-3;
     bool done = false;
+    // The cost after each of the last kSlowSpan accepted steps: crawling (along a limit, into a minimum outside the
+    // tolerances) is stopped once that many steps have not even halved it.
+    constexpr int kSlowSpan = 3;
+    double recent[kSlowSpan] = {cost, cost, cost};
+    int accepts = 0;
     for (int it = 0; it < maxIterations && !done; ++it) {
         out.iterations = it + 1;
         if (m_problem.withinTolerance(m_problem.errorsOf(m_r)))
@@ -82,24 +88,37 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
         const double floor = 1e-9 * largest;
         bool accepted = false;
         for (int tries = 0; tries < 12 && !accepted; ++tries) {
-            m_A = m_JtJ;
-            m_A.diagonal() += lambda * (m_JtJ.diagonal().array() + floor).matrix();
-            Eigen::VectorXd& g = m_gMasked;
-            g = -m_g;
-            for (int j = 0; j < m_n; ++j) {
-                if (m_problem.periodic(j))
-                    continue;  // a full-circle joint has no limit to hold it
-                const bool atLow = x[j] <= lb[j] && m_g[j] > 0.0;
-                const bool atHigh = x[j] >= ub[j] && m_g[j] < 0.0;
-                if (atLow || atHigh) {  // hold this joint on its limit
-                    m_A.row(j).setZero();
-                    m_A.col(j).setZero();
-                    m_A(j, j) = largest;  // any positive value gives dx_j = 0; this one scales like the rest
-                    g[j] = 0.0;
-                }
+            // Joints on a limit that the step would push outward are held there (an active set): first those the
+            // gradient pushes out, then any whose solved step still points out, solving again until none does.
+            // Clamping such a joint instead would bend the step away from the direction that was solved for.
+            m_held.setZero();
+            for (int j = 0; j < m_n; ++j)
+                if (!m_problem.periodic(j))  // a full-circle joint has no limit to hold it
+                    m_held[j] = (x[j] <= lb[j] && m_g[j] > 0.0) || (x[j] >= ub[j] && m_g[j] < 0.0);
+            for (int pass = 0; pass <= m_n; ++pass) {
+                m_A = m_JtJ;
+                m_A.diagonal() += lambda * (m_JtJ.diagonal().array() + floor).matrix();
+                Eigen::VectorXd& g = m_gMasked;
+                g = -m_g;
+                for (int j = 0; j < m_n; ++j)
+                    if (m_held[j]) {
+                        m_A.row(j).setZero();
+                        m_A.col(j).setZero();
+                        m_A(j, j) = largest;  // any positive value gives dx_j = 0; this one scales like the rest
+                        g[j] = 0.0;
+                    }
+                m_ldlt.compute(m_A);
+                m_dx = m_ldlt.solve(g);
+                bool more = false;
+                for (int j = 0; j < m_n; ++j)
+                    if (!m_held[j] && !m_problem.periodic(j) &&
+                        ((x[j] <= lb[j] && m_dx[j] < 0.0) || (x[j] >= ub[j] && m_dx[j] > 0.0))) {
+                        m_held[j] = 1;
+                        more = true;
+                    }
+                if (!more)
+                    break;
             }
-            m_ldlt.compute(m_A);
-            m_dx = m_ldlt.solve(g);
             m_xTrial = x + m_dx;
             for (int j = 0; j < m_n; ++j) {
                 if (m_problem.periodic(j))
@@ -116,12 +135,20 @@ Refiner::Outcome Refiner::refine(Eigen::Ref<Eigen::VectorXd> x, int maxIteration
                 lambda = std::max(lambda * 0.1, 1e-6);
                 accepted = true;
                 done = gain <= 1e-15 * cost;  // at a (possibly constrained) minimum
+                const double before = recent[accepts % kSlowSpan];
+                recent[accepts % kSlowSpan] = cost;
+                ++accepts;
+                if (stopCrawling && accepts >= 2 * kSlowSpan && cost > 0.5 * before)
+                    done = true;  // crawling: as good as a minimum
+                out.atMinimum = done;
             } else {
                 lambda *= 10.0;
             }
         }
-        if (!accepted)
+        if (!accepted) {
+            out.atMinimum = true;
             break;
+        }
     }
     out.fitness = cost;
     const GoalErrors e = m_problem.errorsOf(m_r);

@@ -102,6 +102,9 @@ public:
     const Eigen::VectorXd& bestPosition() const { return m_best; }
     bool bestImprovedLastStep() const { return m_improved; }
     const Eigen::MatrixXd& positions() const { return m_x; }
+    /// Each particle's best position so far (dimension x particles) and its fitness (particles).
+    const Eigen::MatrixXd& personalBests() const { return m_pbest; }
+    const Eigen::VectorXd& personalBestFitness() const { return m_pbestFit; }
     const Eigen::MatrixXd& velocities() const { return m_v; }
     SwarmSnapshot snapshot() const;
 
@@ -111,6 +114,8 @@ public:
     /// Offers a point found elsewhere (local search). If it beats the best, it becomes the personal best of
     /// the best particle and the swarm's best. `evaluationsSpent` is added to the count.
     void offerBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness, long long evaluationsSpent);
+    /// Counts evaluations spent elsewhere (a local search whose point is not offered) against the budget.
+    void addEvaluations(long long evaluationsSpent) { m_evaluations += evaluationsSpent; }
 
 private:
     double uniform01() { return m_rng.uniform01(); }

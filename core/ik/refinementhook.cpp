@@ -1,0 +1,155 @@
+#include "ik/refinementhook.h"
+
+#include <cmath>
+#include <limits>
+
+namespace gs {
+
+namespace {
+constexpr int kTrapCapacity = 16;
+/// Two poses are in the same trap's reach when every joint is within this share of its range of the other's.
+constexpr double kTrapRadius = 0.05;
+}  // namespace
+
+RefinementHook::RefinementHook(IkProblem& problem, Refiner& refiner)
+    : m_problem(problem)
+    , m_refiner(refiner)
+{
+    reset(IkSettings{});
+}
+
+void RefinementHook::reset(const IkSettings& settings)
+{
+    m_settings = settings;
+    const int n = m_problem.dimension();
+    if (m_x.size() != n) {
+        m_x.resize(n);
+        m_trapBest.resize(n);
+        m_traps.resize(n, kTrapCapacity);
+    }
+    if (m_tried.size() != std::max(1, settings.pso.particles))
+        m_tried.resize(std::max(1, settings.pso.particles));
+    m_refinements = 0;
+    m_solved = false;
+    m_xFitness = 0.0;
+    m_lastIteration = -1;
+    m_restartsSeen = -1;
+    m_trapCount = 0;
+    m_trapNext = 0;
+    m_trapBestFitness = std::numeric_limits<double>::infinity();
+}
+
+bool RefinementHook::closeEnough(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness)
+{
+    // Judged on the targets alone: a reference pull must not keep a nearly exact pose from refinement.
+    const double threshold = m_problem.costAtRelativeError(m_settings.refineBelow);
+    if (!m_problem.hasPull())
+        return fitness <= threshold;
+    return m_problem.targetCostAt(x) <= threshold;
+}
+
+bool RefinementHook::afterIteration(Swarm& swarm)
+{
+    if (!m_settings.refine)
+        return false;
+    if (swarm.restartsDone() != m_restartsSeen) {  // initialised or scattered anew
+        m_restartsSeen = swarm.restartsDone();
+        return refineFreshSwarm(swarm);
+    }
+    if (!swarm.bestImprovedLastStep())
+        return false;
+    if (m_lastIteration >= 0 && swarm.iteration() - m_lastIteration < m_settings.refineEvery)
+        return false;
+    if (!closeEnough(swarm.bestPosition(), swarm.bestFitness()) || nearTrap(swarm.bestPosition()))
+        return false;
+    return refineFrom(swarm, swarm.bestPosition());
+}
+
+bool RefinementHook::beforeGivingUp(Swarm& swarm)
+{
+    if (!m_settings.refine || m_lastIteration == swarm.iteration() || nearTrap(swarm.bestPosition()))
+        return false;
+    return refineFrom(swarm, swarm.bestPosition());
+}
+
+bool RefinementHook::refineFreshSwarm(Swarm& swarm)
+{
+    // Best particle first, then the next best apart from every trap, while each lands in a trap.
+    const Eigen::MatrixXd& p = swarm.personalBests();
+    const Eigen::VectorXd& f = swarm.personalBestFitness();
+    m_tried.setZero();
+    for (int attempt = 0; attempt < m_settings.refineStarts; ++attempt) {
+        int pick = -1;
+        for (int i = 0; i < f.size(); ++i)
+            if (!m_tried[i] && (pick < 0 || f[i] < f[pick]))
+                pick = i;
+        // The best untried particle inside a known trap is skipped (and never tried again in this swarm).
+        while (pick >= 0 && nearTrap(p.col(pick))) {
+            m_tried[pick] = 1;
+            pick = -1;
+            for (int i = 0; i < f.size(); ++i)
+                if (!m_tried[i] && (pick < 0 || f[i] < f[pick]))
+                    pick = i;
+        }
+        if (pick < 0 || !closeEnough(p.col(pick), f[pick]))
+            return false;  // nothing left, or the rest are farther still
+        m_tried[pick] = 1;
+        if (refineFrom(swarm, p.col(pick)))
+            return true;
+    }
+    return false;
+}
+
+bool RefinementHook::refineFrom(Swarm& swarm, const Eigen::Ref<const Eigen::VectorXd>& start)
+{
+    m_lastIteration = swarm.iteration();
+    ++m_refinements;
+    m_x = start;
+    const long long before = m_problem.evaluationCount();
+    const Refiner::Outcome o = m_refiner.refine(m_x, m_settings.refineMaxIterations);
+    m_solved = m_problem.withinTolerance({o.residual, o.angleResidual});
+    // With a reference pull the exact pose may score worse than the swarm's compromise; it is the answer all the
+    // same (targets first).
+    m_xFitness = m_problem.hasPull() ? m_problem.fitnessAt(m_x) : o.fitness;
+    const long long spent = m_problem.evaluationCount() - before;  // against the swarm's evaluation budget
+    if (m_solved || !o.atMinimum) {  // the answer, or progress cut short by the iteration cap: the swarm's now
+        swarm.offerBest(m_x, m_xFitness, spent);
+        return m_solved;
+    }
+    swarm.addEvaluations(spent);
+    addTrap(start);
+    addTrap(m_x);
+    if (m_xFitness < m_trapBestFitness) {
+        m_trapBestFitness = m_xFitness;
+        m_trapBest = m_x;
+    }
+    return false;
+}
+
+bool RefinementHook::nearTrap(const Eigen::Ref<const Eigen::VectorXd>& x) const
+{
+    const Eigen::VectorXd& lb = m_problem.lowerBounds();
+    const Eigen::VectorXd& ub = m_problem.upperBounds();
+    for (int k = 0; k < m_trapCount; ++k) {
+        bool near = true;
+        for (int d = 0; d < x.size() && near; ++d) {
+            const double range = ub[d] - lb[d];
+            double gap = std::abs(x[d] - m_traps(d, k));
+            if (m_problem.periodic(d))
+                gap = std::min(gap, range - gap);
+            near = gap <= kTrapRadius * range;
+        }
+        if (near)
+            return true;
+    }
+    return false;
+}
+
+void RefinementHook::addTrap(const Eigen::Ref<const Eigen::VectorXd>& x)
+{
+    m_traps.col(m_trapNext) = x;
+    m_trapNext = (m_trapNext + 1) % kTrapCapacity;
+    m_trapCount = std::min(m_trapCount + 1, kTrapCapacity);
+}
+
+}  // namespace gs

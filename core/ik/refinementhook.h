@@ -1,0 +1,68 @@
+#pragma once
+// When IK-PSO refines, and from where: the swarm's hook between iterations (IkSolver owns one).
+//
+// - A new swarm (the first evaluation, each restart): the refiner starts from its best particle at once, and, while
+//   that lands in a local minimum outside the tolerances (a trap: typically joints pinned on their limits), from the
+//   next-best particles that lie apart from every trap found so far, up to IkSettings::refineStarts.
+// - Between iterations: from the swarm's best, when it improved and is close enough (IkSettings::refineBelow), at
+//   most every refineEvery iterations, and never from inside a trap already found.
+// - Before a restart or giving up: once more from the swarm's best.
+// A trap is kept apart from the swarm: offering it would make it the swarm's best, pull every particle into it and
+// stall the search until a restart. It stays the answer only if nothing better turns up.
+
+#include "ik/ikproblem.h"
+#include "ik/iksettings.h"
+#include "ik/refiner.h"
+#include "pso/swarm.h"
+
+#include <Eigen/Core>
+
+namespace gs {
+
+class RefinementHook final : public SwarmHook {
+public:
+    /// Holds references to both; allocates its buffers for the problem's dimension.
+    RefinementHook(IkProblem& problem, Refiner& refiner);
+    RefinementHook(const RefinementHook&) = delete;
+    RefinementHook& operator=(const RefinementHook&) = delete;
+
+    /// Before each solve. Allocates nothing (unless the problem's dimension changed).
+    void reset(const IkSettings& settings);
+    bool afterIteration(Swarm& swarm) override;
+    bool beforeGivingUp(Swarm& swarm) override;
+
+    int refinements() const { return m_refinements; }
+    /// A refinement met the tolerances: solution() is that pose, solutionFitness() its full fitness.
+    bool solved() const { return m_solved; }
+    const Eigen::VectorXd& solution() const { return m_x; }
+    double solutionFitness() const { return m_xFitness; }
+    /// The lowest-fitness trap found (a refinement's local minimum outside the tolerances), which the swarm never
+    /// saw: the answer when it beats the swarm's own best. Fitness +infinity when there is none.
+    const Eigen::VectorXd& bestTrap() const { return m_trapBest; }
+    double bestTrapFitness() const { return m_trapBestFitness; }
+
+private:
+    bool refineFreshSwarm(Swarm& swarm);
+    bool refineFrom(Swarm& swarm, const Eigen::Ref<const Eigen::VectorXd>& start);
+    bool nearTrap(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+    void addTrap(const Eigen::Ref<const Eigen::VectorXd>& x);
+    bool closeEnough(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness);
+
+    IkProblem& m_problem;
+    Refiner& m_refiner;
+    IkSettings m_settings;
+    int m_refinements = 0;
+    bool m_solved = false;
+    Eigen::VectorXd m_x;  ///< the pose being refined; the solution once solved
+    double m_xFitness = 0.0;
+    int m_lastIteration = -1;  ///< of the last refinement
+    int m_restartsSeen = -1;   ///< the swarm's restart count at the last call (-1: none yet)
+    Eigen::MatrixXd m_traps;   ///< dimension x kTrapCapacity: starts and ends of refinements that were trapped
+    int m_trapCount = 0;       ///< entries used (a ring: the oldest is overwritten)
+    int m_trapNext = 0;
+    Eigen::VectorXi m_tried;  ///< particles: refined from since the swarm was last new
+    Eigen::VectorXd m_trapBest;
+    double m_trapBestFitness = 0.0;
+};
+
+}  // namespace gs
