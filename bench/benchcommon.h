@@ -6,7 +6,7 @@
 //   joint 1 "hip":  thigh direction from +x. The biped's hip limits, -60..90 deg from the downward
 //                   vertical, become -150..0 deg in this frame (abs = -90 deg + hip).
 //   joint 2 "knee": shank relative to the thigh, -130..0 deg (as in the biped).
-//   thigh 0.075 m, shank 0.075 m (the default biped's lengths).
+//   thigh 0.075 m, shank 0.075 m (the default biped's lengths); bench_ik also scales it (thigh = shank = leg / 2).
 
 #include "kinematics/bipedmodel.h"
 #include "kinematics/chainmodel.h"
@@ -33,38 +33,44 @@ namespace bench {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kThigh = 0.075, kShank = 0.075;            // m
+constexpr double kLeg = kThigh + kShank;                    // m: the default leg
 constexpr double kHipMin = -150.0 * kDeg, kHipMax = 0.0;    // rad, from +x
 constexpr double kKneeMin = -130.0 * kDeg, kKneeMax = 0.0;  // rad, relative to the thigh
 constexpr double kTolerance = 1e-6;                         // m: what "solved" means, for every solver
 constexpr int kTargetCount = 1000;
 constexpr std::uint64_t kTargetSeed = 20240611;
 
-inline gs::ChainDescription swingLegDescription()
+/// The swing leg with `leg` = thigh + shank, m (the two halves equal; COM offsets scaled with it).
+inline gs::ChainDescription swingLegDescription(double leg = kLeg)
 {
+    const double k = leg / kLeg;
     gs::ChainDescription d;
-    d.links.push_back({kThigh, 0.08, 0.03, {QStringLiteral("hip"), kHipMin, kHipMax}});
-    d.links.push_back({kShank, 0.075, 0.04, {QStringLiteral("knee"), kKneeMin, kKneeMax}});
+    d.links.push_back({kThigh * k, 0.08, 0.03 * k, {QStringLiteral("hip"), kHipMin, kHipMax}});
+    d.links.push_back({kShank * k, 0.075, 0.04 * k, {QStringLiteral("knee"), kKneeMin, kKneeMax}});
     return d;
 }
 
-inline std::shared_ptr<const gs::ChainModel> swingLegModel()
+inline std::shared_ptr<const gs::ChainModel> swingLegModel(double leg = kLeg)
 {
-    return std::make_shared<gs::ChainModel>(swingLegDescription());
+    return std::make_shared<gs::ChainModel>(swingLegDescription(leg));
 }
 
 /// The same chain for KDL: a revolute joint about z, then the link along the rotated x axis.
-inline KDL::Chain swingLegKdl()
+inline KDL::Chain swingLegKdl(double leg = kLeg)
 {
+    const double k = leg / kLeg;
     KDL::Chain c;
-    c.addSegment(KDL::Segment("thigh", KDL::Joint("hip", KDL::Joint::RotZ), KDL::Frame(KDL::Vector(kThigh, 0, 0))));
-    c.addSegment(KDL::Segment("shank", KDL::Joint("knee", KDL::Joint::RotZ), KDL::Frame(KDL::Vector(kShank, 0, 0))));
+    c.addSegment(KDL::Segment("thigh", KDL::Joint("hip", KDL::Joint::RotZ), KDL::Frame(KDL::Vector(kThigh * k, 0, 0))));
+    c.addSegment(
+        KDL::Segment("shank", KDL::Joint("knee", KDL::Joint::RotZ), KDL::Frame(KDL::Vector(kShank * k, 0, 0))));
     return c;
 }
 
 /// Our own forward kinematics of the swing leg (plain libm), used to judge every solver's answer.
-inline Eigen::Vector2d swingLegTip(double q1, double q2)
+inline Eigen::Vector2d swingLegTip(double q1, double q2, double leg = kLeg)
 {
-    return {kThigh * std::cos(q1) + kShank * std::cos(q1 + q2), kThigh * std::sin(q1) + kShank * std::sin(q1 + q2)};
+    const double k = leg / kLeg, a = kThigh * k, b = kShank * k;
+    return {a * std::cos(q1) + b * std::cos(q1 + q2), a * std::sin(q1) + b * std::sin(q1 + q2)};
 }
 
 struct Target {
@@ -72,21 +78,19 @@ struct Target {
     Eigen::Vector2d p;          ///< its tip, m
 };
 
-/// kTargetCount reachable targets: joint angles uniform inside the limits, through the FK above.
-inline const std::vector<Target>& swingLegTargets()
+/// kTargetCount reachable targets: joint angles uniform inside the limits, through the FK above. The same angles
+/// at every leg length, so a longer leg's targets are the default's scaled.
+inline std::vector<Target> swingLegTargets(double leg = kLeg)
 {
-    static const std::vector<Target> targets = [] {
-        std::mt19937_64 rng(kTargetSeed);
-        std::uniform_real_distribution<double> u1(kHipMin, kHipMax), u2(kKneeMin, kKneeMax);
-        std::vector<Target> t(kTargetCount);
-        for (Target& x : t) {
-            x.q1 = u1(rng);
-            x.q2 = u2(rng);
-            x.p = swingLegTip(x.q1, x.q2);
-        }
-        return t;
-    }();
-    return targets;
+    std::mt19937_64 rng(kTargetSeed);
+    std::uniform_real_distribution<double> u1(kHipMin, kHipMax), u2(kKneeMin, kKneeMax);
+    std::vector<Target> t(kTargetCount);
+    for (Target& x : t) {
+        x.q1 = u1(rng);
+        x.q2 = u2(rng);
+        x.p = swingLegTip(x.q1, x.q2, leg);
+    }
+    return t;
 }
 
 /// Angle into (-pi, pi]: a revolute joint at q and q + 2 pi is the same pose (KDL's LMA knows no limits).
@@ -104,10 +108,10 @@ struct Verdict {
     double residual = 0.0;  ///< m
     bool solved() const { return reached && inLimits; }
 };
-inline Verdict judge(const Target& t, double q1, double q2)
+inline Verdict judge(const Target& t, double q1, double q2, double leg = kLeg)
 {
     Verdict v;
-    v.residual = (swingLegTip(q1, q2) - t.p).norm();
+    v.residual = (swingLegTip(q1, q2, leg) - t.p).norm();
     v.reached = v.residual <= kTolerance;
     const double a = wrapPi(q1), b = wrapPi(q2), slack = 1e-9;
     v.inLimits = a >= kHipMin - slack && a <= kHipMax + slack && b >= kKneeMin - slack && b <= kKneeMax + slack;
@@ -173,10 +177,10 @@ inline Eigen::MatrixXd randomPoses(const gs::KinematicModel& model, int particle
 
 /// Exits unless GaitSwarm's model, KDL's chain and (for the leg) our own FK agree to 1e-12 m on random poses:
 /// the benchmarks compare the same kinematics or nothing.
-inline void checkSwingLegTwins()
+inline void checkSwingLegTwins(double leg = kLeg)
 {
-    auto model = swingLegModel();
-    KDL::Chain chain = swingLegKdl();
+    auto model = swingLegModel(leg);
+    KDL::Chain chain = swingLegKdl(leg);
     KDL::ChainFkSolverPos_recursive fk(chain);
     const Eigen::MatrixXd q = randomPoses(*model, 200, 7);
     gs::BatchWorkspace ws;
@@ -188,9 +192,10 @@ inline void checkSwingLegTwins()
     for (int j = 0; j < q.cols(); ++j) {
         jq.data = q.col(j);
         fk.JntToCart(jq, f);
-        const Eigen::Vector2d ours = swingLegTip(q(0, j), q(1, j));
+        const Eigen::Vector2d ours = swingLegTip(q(0, j), q(1, j), leg);
         const Eigen::Vector2d gsTip(ws.px(tip, j), ws.py(tip, j));
-        if ((ours - gsTip).norm() > 1e-12 || (ours - Eigen::Vector2d(f.p.x(), f.p.y())).norm() > 1e-12)
+        const double eps = 1e-12 * std::max(1.0, leg / kLeg);
+        if ((ours - gsTip).norm() > eps || (ours - Eigen::Vector2d(f.p.x(), f.p.y())).norm() > eps)
             fail("swing leg: GaitSwarm, KDL and the benchmark's FK disagree");
     }
 }
