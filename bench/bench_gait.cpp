@@ -37,6 +37,7 @@
 #include "ik/ikproblem.h"
 #include "ik/iksolver.h"
 #include "io/projectfile.h"
+#include "kinematics/bipedmodel.h"
 
 #include "solvetimes.h"
 
