@@ -27,6 +27,7 @@ qt_add_library(gaitswarm_core STATIC
     ik/ikproblem.h ik/ikproblem.cpp
     ik/refiner.h ik/refiner.cpp
     ik/refinementhook.h ik/refinementhook.cpp
+    ik/reachability.h ik/reachability.cpp
     ik/iksolver.h ik/iksolver.cpp
     ik/ikreport.h ik/ikreport.cpp
     gait/lipm.h

@@ -89,8 +89,15 @@ private Q_SLOTS:
                            QStringLiteral("0.6,0.8"), QStringLiteral("--json")});
         QCOMPARE(r.code, 1);
         const QJsonObject o = json(r);
-        QVERIFY(o.value(QLatin1String("status")).toString() != QLatin1String("converged"));
-        QVERIFY(std::abs(o.value(QLatin1String("residual_m")).toDouble() - 0.5) <= 1e-6);  // |t| = 1.0, reach 0.5
+        QCOMPARE(o.value(QLatin1String("status")).toString(), QStringLiteral("unreachable"));
+        QVERIFY(std::abs(o.value(QLatin1String("residual_m")).toDouble() - 0.5) <= 1e-9);  // |t| = 1.0, reach 0.5
+        QVERIFY(std::abs(o.value(QLatin1String("unreachable_by_m")).toDouble() - 0.5) <= 1e-9);
+        QVERIFY(o.value(QLatin1String("message")).toString().contains(QLatin1String("beyond")));
+        const Run text = cli({QStringLiteral("solve"), QStringLiteral("--robot"), kArm, QStringLiteral("--target"),
+                              QStringLiteral("0.6,0.8")});
+        QCOMPARE(text.code, 1);
+        QVERIFY2(text.out.contains("status      unreachable\nunreachable tip: the target is 1 m from the base"),
+                 text.out.constData());
     }
 
     void defaultRobotWorksWithoutAFile()

@@ -148,7 +148,8 @@ private Q_SLOTS:
 
     void unreachableGivesTrueResidual()
     {
-        // No joint limits: the best effort points the straight arm at the target, |t| - (l1 + l2) short.
+        // No joint limits: the best effort points the straight arm at the target, |t| - (l1 + l2) short, proven at
+        // once (no iteration).
         const auto model = twoLink(-180, 180, -180, 180);
         IkSolver solver(model, IkSettings{});
         std::mt19937_64 rng(11);
@@ -159,8 +160,9 @@ private Q_SLOTS:
             solver.setSeed(std::uint64_t(i) + 1);
             const IkResult r = solver.solve(tipAt(target));
             QVERIFY2(!r.converged(), qPrintable(nameOf(r.status)));
-            QVERIFY(r.status == StopReason::Stalled || r.status == StopReason::MaxIterations);
-            QVERIFY2(std::abs(r.residual - (d - (L1 + L2))) <= 1e-6,
+            QCOMPARE(r.status, StopReason::Unreachable);
+            QCOMPARE(r.iterations, 0);
+            QVERIFY2(std::abs(r.residual - (d - (L1 + L2))) <= 1e-9,
                      qPrintable(QStringLiteral("target %1: residual %2, expected %3")
                                     .arg(i)
                                     .arg(r.residual, 0, 'g', 12)
@@ -170,8 +172,22 @@ private Q_SLOTS:
         }
         // Inside the inner workspace boundary: |t| < l1 - l2. The folded arm is (l1 - l2) - |t| short.
         const IkResult inner = solver.solve(tipAt({0.03, 0.0}));
-        QVERIFY(!inner.converged());
-        QVERIFY2(std::abs(inner.residual - (0.1 - 0.03)) <= 1e-6, qPrintable(QString::number(inner.residual, 'g', 12)));
+        QCOMPARE(inner.status, StopReason::Unreachable);
+        QVERIFY2(std::abs(inner.residual - (0.1 - 0.03)) <= 1e-9, qPrintable(QString::number(inner.residual, 'g', 12)));
+    }
+
+    void notFoundIsStalledNotUnreachable()
+    {
+        // The tip out along +x with the upper arm straight up: no pose meets both, but each target alone is
+        // reachable, so nothing is proven: the solve stalls out with its best effort.
+        const auto model = twoLink(-180, 180, -180, 180);
+        IkGoal g = tipAt({0.45, 0.0});
+        g.angles.push_back({QStringLiteral("shoulder_abs"), 90 * kDeg});
+        const IkResult r = IkSolver(model, IkSettings{}).solve(g);
+        QCOMPARE(r.status, StopReason::Stalled);
+        QCOMPARE(r.restarts, 4);
+        QCOMPARE(r.unreachableBy, 0.0);
+        QVERIFY(r.message.isEmpty());
     }
 
     void limitsMakeATargetUnreachable()
@@ -363,11 +379,16 @@ private Q_SLOTS:
             if (snap.iteration >= 50)
                 source.request_stop();
         };
-        const IkResult r = solver.solve(tipAt({2.0, 0.0}), c);
+        IkGoal g = tipAt({0.45, 0.0});  // with the upper arm straight up: met by no pose, proven by nothing
+        g.angles.push_back({QStringLiteral("shoulder_abs"), 90 * kDeg});
+        const IkResult r = solver.solve(g, c);
         QCOMPARE(r.status, StopReason::Cancelled);
         QCOMPARE(r.iterations, 50);
         QVERIFY(snapshots >= 50);
-        QVERIFY(std::abs(r.residual - 1.5) < 1e-3);  // the best so far, with its true residual
+        // The best so far, with its true residual: the tip's distance from the target, as the model places it.
+        QVERIFY(
+            std::abs((model->pose(r.angles).point(*model, QStringLiteral("tip")) - Eigen::Vector2d(0.45, 0.0)).norm() -
+                     r.residual) < 1e-12);
     }
 };
 

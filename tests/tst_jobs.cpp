@@ -33,10 +33,12 @@ SolveRequest request(const Eigen::Vector2d& target)
     return r;
 }
 
-/// A solve that runs until cancelled: an unreachable target, no stall, no budget.
+/// A solve that runs until cancelled: a goal no pose meets (the tip out along +x with the upper arm straight up)
+/// that no proof catches (each target alone is reachable), no stall, no budget.
 SolveRequest endless()
 {
-    SolveRequest r = request({5.0, 0.0});
+    SolveRequest r = request({0.45, 0.0});
+    r.goal.angles.push_back({QStringLiteral("shoulder_abs"), 90 * kDeg});
     r.settings.pso.stallIterations = 0;
     r.settings.pso.maxIterations = 100000000;
     r.settings.refine = false;

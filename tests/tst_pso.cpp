@@ -485,10 +485,13 @@ private Q_SLOTS:
 
     void namesRoundTrip()
     {
-        for (StopReason r : {StopReason::Converged, StopReason::MaxIterations, StopReason::Stalled,
-                             StopReason::TimeBudget, StopReason::Cancelled, StopReason::InvalidInput})
+        for (StopReason r :
+             {StopReason::Converged, StopReason::MaxIterations, StopReason::Stalled, StopReason::TimeBudget,
+              StopReason::Cancelled, StopReason::InvalidInput, StopReason::Unreachable})
             QCOMPARE(stopReasonFromString(nameOf(r)), std::optional<StopReason>(r));
         QCOMPARE(nameOf(StopReason::MaxIterations), QStringLiteral("max_iterations"));
+        QCOMPARE(nameOf(StopReason::Unreachable), QStringLiteral("unreachable"));
+        QVERIFY(!stopReasonFromString(QStringLiteral("unreached")));
         QCOMPARE(topologyFromString(QStringLiteral("vonneumann")), std::optional<Topology>(Topology::VonNeumann));
         QVERIFY(!topologyFromString(QStringLiteral("star")));
     }

@@ -40,8 +40,8 @@ int runSolve(const QStringList& arguments)
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
         "Solve inverse kinematics with IK-PSO: move a named point of the robot (and/or its centre of mass) to a "
-        "target, inside the joint limits.\nExit codes: 0 converged, 1 not converged (the best effort is still "
-        "printed), 2 bad input."));
+        "target, inside the joint limits.\nExit codes: 0 converged, 1 not converged or proven unreachable (the "
+        "best effort is still printed, with its true residual), 2 bad input."));
     p.addPositionalArgument(QStringLiteral("solve"), QStringLiteral("The command."));
     addRobotOptions(p);
     p.addOptions({

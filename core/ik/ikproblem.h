@@ -73,6 +73,10 @@ public:
     void modelPoints(const Eigen::Ref<const Eigen::MatrixXd>& positions, Eigen::MatrixXd& x, Eigen::MatrixXd& y);
 
     bool withinTolerance(const GoalErrors& e) const { return e.point <= m_tol && e.angle <= m_angleTol; }
+    double tolerance() const { return m_tol; }  ///< m
+    /// The goal as set, and the model point row of each of its point goals (goal order).
+    const IkGoal& goal() const { return m_goal; }
+    const std::vector<int>& pointRows() const { return m_pointRows; }
     bool hasPull() const { return m_goal.referenceWeight > 0.0; }
     /// The model's length scale, m (KinematicModel::lengthScale()).
     double lengthScale() const { return m_model->lengthScale(); }

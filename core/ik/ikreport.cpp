@@ -46,6 +46,10 @@ QJsonObject ikResultToJson(const IkResult& r, const IkGoal& goal, const Kinemati
         {QStringLiteral("refinements"), r.refinements},
         {QStringLiteral("time_ms"), r.timeMs},
     };
+    if (r.status == StopReason::Unreachable) {  // what the geometry proves: the distance no pose closes, and why
+        o.insert(QStringLiteral("unreachable_by_m"), r.unreachableBy);
+        o.insert(QStringLiteral("message"), r.message);
+    }
     if (context.settings) {
         o.insert(QStringLiteral("tolerance_m"), context.settings->tolerance);
         o.insert(QStringLiteral("seed"), double(context.settings->pso.seed));  // exact: seeds are at most 2^53
@@ -58,6 +62,8 @@ QString ikResultText(const IkResult& r, const IkGoal& goal, const KinematicModel
     QString s;
     QTextStream out(&s);
     out << "status      " << nameOf(r.status) << '\n';
+    if (r.status == StopReason::Unreachable)
+        out << "unreachable " << r.message << '\n';
     out << "robot       " << context.robotName << (context.robotNote.isEmpty() ? QString() : u' ' + context.robotNote)
         << '\n';
     for (size_t k = 0; k < goal.points.size(); ++k)

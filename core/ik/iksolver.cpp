@@ -16,6 +16,8 @@ IkSolver::IkSolver(std::shared_ptr<const KinematicModel> model, const IkSettings
 {
     m_problem.setTolerances(m_settings.tolerance, m_settings.angleTolerance);
     m_swarm = std::make_unique<Swarm>(m_problem, m_settings.pso);
+    m_reach = std::make_unique<Reachability>(*m_model, m_problem.lowerBounds(), m_problem.upperBounds());
+    m_witness.resize(m_model->dof());
 }
 
 void IkSolver::setSeed(std::uint64_t seed)
@@ -39,6 +41,7 @@ QString IkSolver::setLimits(const Eigen::VectorXd& lower, const Eigen::VectorXd&
     if (QString e = m_problem.setBounds(lower, upper); !e.isEmpty())
         return e;
     m_swarm = std::make_unique<Swarm>(m_problem, m_settings.pso);  // the swarm copies its bounds
+    m_reach = std::make_unique<Reachability>(*m_model, m_problem.lowerBounds(), m_problem.upperBounds());
     return QString();
 }
 
@@ -70,8 +73,24 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
     }
     m_hook->reset(m_settings);
     m_problem.resetEvaluationCount();
-
     RefinementHook& hook = *m_hook;
+
+    // A proof that no pose reaches the goal: the rings first (no trigonometry); the exact cases when they prove
+    // something, or later, once the first refinements have failed (the hook).
+    Reachability::Verdict proof = m_reach->quick(m_problem);
+    if (proof.proven)  // the tightest bound, and the closest pose when it is known
+        proof = m_reach->exact(m_problem, m_witness);
+    if (proof.proven && proof.optimalPose && !control.stop.stop_requested()) {
+        // The closest pose is known: the answer, without a search.
+        r.angles = m_witness;
+        r.fitness = m_problem.fitnessAt(r.angles);
+        return finish(r, StopReason::Unreachable, proof, t0);
+    }
+    if (proof.proven)
+        hook.setProof(proof);
+    else if (m_reach->hasExact(m_problem))
+        hook.deferProof(*m_reach, m_witness);
+
     PsoResult pr;
     if (control.onSnapshot) {  // the same control, with every particle's model points added to each snapshot
         PsoControl drawn = control;
@@ -99,7 +118,9 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
         r.angles = pr.best;
         r.fitness = pr.bestFitness;
     }
-    if (!hook.solved() && m_settings.refine && pr.reason != StopReason::Cancelled) {
+    proof = hook.proof();
+    const bool optimal = proof.proven && r.fitness <= proof.costBound * (1.0 + 1e-9);
+    if (!hook.solved() && !optimal && m_settings.refine && pr.reason != StopReason::Cancelled) {
         // The best effort, polished to its minimum: the search gave crawling refinements up early.
         const Refiner::Outcome o = m_refiner->refine(r.angles, m_settings.refineMaxIterations, false);
         r.fitness = m_problem.hasPull() ? m_problem.fitnessAt(r.angles) : o.fitness;
@@ -108,18 +129,29 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
     r.restarts = pr.restarts;
     r.refinements = hook.refinements();
     r.history = pr.history;
+    StopReason reason = pr.reason;
+    if (proof.proven && reason != StopReason::Cancelled)
+        reason = StopReason::Unreachable;
+    else if (reason == StopReason::Converged)  // the swarm or a refinement said so: checked below
+        reason = StopReason::MaxIterations;
+    return finish(r, reason, proof, t0);
+}
+
+IkResult& IkSolver::finish(IkResult& r, StopReason reason, const Reachability::Verdict& proof,
+                           std::chrono::steady_clock::time_point t0)
+{
     const GoalErrors errors = m_problem.errorsAt(r.angles);
     r.residual = errors.point;
     r.angleResidual = errors.angle;
     m_problem.achievedAt(r.angles, r.achieved, r.achievedAngles, r.com);
-    // Honesty: the status says converged only when the residuals really are within the tolerances.
+    // Honesty: the status says converged only when the residuals really are within the tolerances (a proof can
+    // never be wrong about that: it demands a gap beyond the tolerance).
     const bool within = m_problem.withinTolerance(errors);
-    if (pr.reason == StopReason::Converged && !within)
-        r.status = StopReason::MaxIterations;
-    else if (within && pr.reason != StopReason::Cancelled)
-        r.status = StopReason::Converged;
-    else
-        r.status = pr.reason;
+    r.status = within && reason != StopReason::Cancelled ? StopReason::Converged : reason;
+    if (r.status == StopReason::Unreachable) {
+        r.unreachableBy = proof.gap;
+        r.message = m_reach->explain(m_problem, proof);
+    }
     r.evaluations = m_problem.evaluationCount();
     r.timeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;

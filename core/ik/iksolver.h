@@ -6,10 +6,12 @@
 #include "ik/ikproblem.h"
 #include "ik/ikresult.h"
 #include "ik/iksettings.h"
+#include "ik/reachability.h"
 #include "ik/refinementhook.h"
 #include "ik/refiner.h"
 #include "pso/swarm.h"
 
+#include <chrono>
 #include <memory>
 
 namespace gs {
@@ -37,11 +39,17 @@ public:
     const Eigen::VectorXd& upperLimits() const { return m_problem.upperBounds(); }
 
     /// Solves `goal`. With `warmStart` (dof radians) part of the swarm starts around it.
+    /// A goal the model's geometry proves unreachable (Reachability) ends as StopReason::Unreachable at once or after a
+    /// short search for the best effort, with the distance that cannot be closed (IkResult::unreachableBy).
     /// `control` carries cancellation (std::stop_token), per-iteration and snapshot callbacks; the snapshots
     /// also carry every particle's model points (SwarmSnapshot::pointsX/Y), computed on the solving thread.
     IkResult solve(const IkGoal& goal, const PsoControl& control = {}, const Eigen::VectorXd* warmStart = nullptr);
 
 private:
+    /// Fills in what every result carries (errors, achieved points, status, counts, time) for `r.angles`.
+    IkResult& finish(IkResult& r, StopReason reason, const Reachability::Verdict& proof,
+                     std::chrono::steady_clock::time_point t0);
+
     std::shared_ptr<const KinematicModel> m_model;
     IkSettings m_settings;
     QString m_settingsError;
@@ -49,6 +57,8 @@ private:
     std::unique_ptr<Swarm> m_swarm;
     std::unique_ptr<Refiner> m_refiner;
     std::unique_ptr<RefinementHook> m_hook;  ///< refers to m_refiner: made with it
+    std::unique_ptr<Reachability> m_reach;   ///< for the current bounds
+    Eigen::VectorXd m_witness;               ///< dof: the closest pose a proof found
 };
 
 }  // namespace gs

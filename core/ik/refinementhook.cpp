@@ -37,8 +37,58 @@ void RefinementHook::reset(const IkSettings& settings)
     m_trapCount = 0;
     m_trapNext = 0;
     m_trapBestFitness = std::numeric_limits<double>::infinity();
+    m_proof = {};
+    m_proofIteration = 0;
+    m_deferred = nullptr;
+    m_witness = nullptr;
 }
 
+void RefinementHook::setProof(const Reachability::Verdict& proof)
+{
+    m_proof = proof;
+    m_deferred = nullptr;
+}
+
+void RefinementHook::deferProof(const Reachability& reach, Eigen::VectorXd& witness)
+{
+    m_deferred = &reach;
+    m_witness = &witness;
+}
+
+double RefinementHook::targetCost(const Swarm& swarm)
+{
+    return m_problem.hasPull() ? m_problem.targetCostAt(swarm.bestPosition()) : swarm.bestFitness();
+}
+
+bool RefinementHook::bestEffortDone(const Swarm& swarm)
+{
+    // No pose can cost less than the proven bound: at it, the best effort is found.
+    const double bound = m_proof.costBound * (1.0 + 1e-9);
+    if (m_trapBestFitness <= bound || (!m_problem.hasPull() && swarm.bestFitness() <= bound))
+        return true;
+    const int patience = m_settings.pso.stallIterations > 0 ? m_settings.pso.stallIterations : 50;
+    return swarm.iteration() - m_proofIteration >= patience;
+}
+
+bool RefinementHook::tryDeferredProof(const Swarm& swarm)
+{
+    const Reachability* reach = m_deferred;
+    m_deferred = nullptr;
+    const Reachability::Verdict v = reach->exact(m_problem, *m_witness);
+    if (!v.proven)
+        return false;
+    m_proof = v;
+    m_proofIteration = swarm.iteration();
+    if (v.optimalPose) {  // the closest pose itself: the answer, and nothing can beat it
+        const double f = m_problem.fitnessAt(*m_witness);
+        if (f < m_trapBestFitness) {
+            m_trapBestFitness = f;
+            m_trapBest = *m_witness;
+        }
+        return true;
+    }
+    return false;
+}
 bool RefinementHook::closeEnough(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness)
 {
     // Judged on the targets alone: a reference pull must not keep a nearly exact pose from refinement.
@@ -50,11 +100,17 @@ bool RefinementHook::closeEnough(const Eigen::Ref<const Eigen::VectorXd>& x, dou
 
 bool RefinementHook::afterIteration(Swarm& swarm)
 {
+    if (m_proof.proven && bestEffortDone(swarm))
+        return true;
     if (!m_settings.refine)
-        return false;
+        return m_deferred && tryDeferredProof(swarm);
     if (swarm.restartsDone() != m_restartsSeen) {  // initialised or scattered anew
         m_restartsSeen = swarm.restartsDone();
-        return refineFreshSwarm(swarm);
+        if (refineFreshSwarm(swarm))
+            return true;
+        if (m_deferred && tryDeferredProof(swarm))
+            return true;
+        return m_proof.proven && bestEffortDone(swarm);
     }
     if (!swarm.bestImprovedLastStep())
         return false;
@@ -67,9 +123,9 @@ bool RefinementHook::afterIteration(Swarm& swarm)
 
 bool RefinementHook::beforeGivingUp(Swarm& swarm)
 {
-    if (!m_settings.refine || m_lastIteration == swarm.iteration() || nearTrap(swarm.bestPosition()))
-        return false;
-    return refineFrom(swarm, swarm.bestPosition());
+    const bool refined = m_settings.refine && m_lastIteration != swarm.iteration() && !nearTrap(swarm.bestPosition()) &&
+                         refineFrom(swarm, swarm.bestPosition());
+    return refined || m_proof.proven;  // proven unreachable: no restart can find what does not exist
 }
 
 bool RefinementHook::refineFreshSwarm(Swarm& swarm)

@@ -9,9 +9,15 @@
 // - Before a restart or giving up: once more from the swarm's best.
 // A trap is kept apart from the swarm: offering it would make it the swarm's best, pull every particle into it and
 // stall the search until a restart. It stays the answer only if nothing better turns up.
+//
+// A goal proven unreachable (core/ik/reachability.h) is searched for its best effort only: no restart, and it stops
+// as soon as no pose can do better (the targets' cost at the proven bound), or after stallIterations (50 when stalls
+// are off) iterations. A proof that needs trigonometry (a chain's exact two-link case) waits until the first round of
+// refinements has failed, so a reachable goal never pays for it.
 
 #include "ik/ikproblem.h"
 #include "ik/iksettings.h"
+#include "ik/reachability.h"
 #include "ik/refiner.h"
 #include "pso/swarm.h"
 
@@ -28,6 +34,11 @@ public:
 
     /// Before each solve. Allocates nothing (unless the problem's dimension changed).
     void reset(const IkSettings& settings);
+    /// The goal is proven unreachable: search for the best effort only.
+    void setProof(const Reachability::Verdict& proof);
+    /// Try reach.exact() once the first round of refinements has failed, writing its pose to `witness` (dof values).
+    void deferProof(const Reachability& reach, Eigen::VectorXd& witness);
+    const Reachability::Verdict& proof() const { return m_proof; }
     bool afterIteration(Swarm& swarm) override;
     bool beforeGivingUp(Swarm& swarm) override;
 
@@ -47,6 +58,9 @@ private:
     bool nearTrap(const Eigen::Ref<const Eigen::VectorXd>& x) const;
     void addTrap(const Eigen::Ref<const Eigen::VectorXd>& x);
     bool closeEnough(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness);
+    bool bestEffortDone(const Swarm& swarm);
+    bool tryDeferredProof(const Swarm& swarm);
+    double targetCost(const Swarm& swarm);
 
     IkProblem& m_problem;
     Refiner& m_refiner;
@@ -63,6 +77,10 @@ private:
     Eigen::VectorXi m_tried;  ///< particles: refined from since the swarm was last new
     Eigen::VectorXd m_trapBest;
     double m_trapBestFitness = 0.0;
+    Reachability::Verdict m_proof;
+    int m_proofIteration = 0;  ///< the swarm's iteration when the proof came
+    const Reachability* m_deferred = nullptr;
+    Eigen::VectorXd* m_witness = nullptr;
 };
 
 }  // namespace gs

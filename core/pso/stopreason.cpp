@@ -5,7 +5,8 @@
 namespace gs {
 
 namespace {
-const char* const kStop[] = {"converged", "max_iterations", "stalled", "time_budget", "cancelled", "invalid_input"};
+const char* const kStop[] = {"converged", "max_iterations", "stalled",    "time_budget",
+                             "cancelled", "invalid_input",  "unreachable"};
 }  // namespace
 
 QString nameOf(StopReason r) { return enumName(r, kStop); }
