@@ -91,6 +91,30 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
     else if (m_reach->hasExact(m_problem))
         hook.deferProof(*m_reach, m_witness);
 
+    if (warmStart && m_settings.refine && !proof.proven && !control.stop.stop_requested() &&
+        hook.refineWarmStart(*warmStart)) {
+        // Tracking (a gait frame after frame, a target dragged): the previous pose, refined alone, met the goal;
+        // the swarm searches only when it does not.
+        r.angles = hook.solution();
+        r.fitness = hook.solutionFitness();
+        r.refinements = hook.refinements();
+        if (control.recordHistory)
+            r.history = {r.fitness};
+        if (control.onSnapshot) {  // the one pose the solve used, drawn as a swarm of one
+            SwarmSnapshot snap;
+            snap.evaluations = m_problem.evaluationCount();
+            snap.bestFitness = r.fitness;
+            snap.positions = r.angles;
+            snap.fitness = Eigen::VectorXd::Constant(1, r.fitness);
+            snap.best = r.angles;
+            m_problem.modelPoints(snap.positions, snap.pointsX, snap.pointsY);
+            snap.bestPointsX = snap.pointsX.col(0);
+            snap.bestPointsY = snap.pointsY.col(0);
+            control.onSnapshot(snap);
+        }
+        return finish(r, StopReason::Converged, proof, t0);
+    }
+
     PsoResult pr;
     if (control.onSnapshot) {  // the same control, with every particle's model points added to each snapshot
         PsoControl drawn = control;

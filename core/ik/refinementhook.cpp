@@ -1,5 +1,8 @@
 #include "ik/refinementhook.h"
 
+#include "base/units.h"
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -24,6 +27,7 @@ void RefinementHook::reset(const IkSettings& settings)
     const int n = m_problem.dimension();
     if (m_x.size() != n) {
         m_x.resize(n);
+        m_start.resize(n);
         m_trapBest.resize(n);
         m_traps.resize(n, kTrapCapacity);
     }
@@ -156,30 +160,52 @@ bool RefinementHook::refineFreshSwarm(Swarm& swarm)
     return false;
 }
 
-bool RefinementHook::refineFrom(Swarm& swarm, const Eigen::Ref<const Eigen::VectorXd>& start)
+int RefinementHook::refineHere(const Eigen::Ref<const Eigen::VectorXd>& start, long long& spent)
 {
-    m_lastIteration = swarm.iteration();
     ++m_refinements;
-    m_x = start;
     const long long before = m_problem.evaluationCount();
     const Refiner::Outcome o = m_refiner.refine(m_x, m_settings.refineMaxIterations);
     m_solved = m_problem.withinTolerance({o.residual, o.angleResidual});
     // With a reference pull the exact pose may score worse than the swarm's compromise; it is the answer all the
     // same (targets first).
     m_xFitness = m_problem.hasPull() ? m_problem.fitnessAt(m_x) : o.fitness;
-    const long long spent = m_problem.evaluationCount() - before;  // against the swarm's evaluation budget
-    if (m_solved || !o.atMinimum) {  // the answer, or progress cut short by the iteration cap: the swarm's now
-        swarm.offerBest(m_x, m_xFitness, spent);
-        return m_solved;
+    spent = m_problem.evaluationCount() - before;
+    if (m_solved)
+        return 0;
+    if (o.atMinimum) {
+        addTrap(start);
+        addTrap(m_x);
     }
-    swarm.addEvaluations(spent);
-    addTrap(start);
-    addTrap(m_x);
     if (m_xFitness < m_trapBestFitness) {
         m_trapBestFitness = m_xFitness;
         m_trapBest = m_x;
     }
+    return o.atMinimum ? 1 : 2;
+}
+
+bool RefinementHook::refineFrom(Swarm& swarm, const Eigen::Ref<const Eigen::VectorXd>& start)
+{
+    m_lastIteration = swarm.iteration();
+    m_x = start;
+    long long spent = 0;
+    const int outcome = refineHere(start, spent);
+    if (outcome != 1) {  // the answer, or progress cut short by the iteration cap: the swarm's now
+        swarm.offerBest(m_x, m_xFitness, spent);  // against the swarm's evaluation budget
+        return m_solved;
+    }
+    swarm.addEvaluations(spent);
     return false;
+}
+
+bool RefinementHook::refineWarmStart(const Eigen::VectorXd& warm)
+{
+    const Eigen::VectorXd& lb = m_problem.lowerBounds();
+    const Eigen::VectorXd& ub = m_problem.upperBounds();
+    for (int d = 0; d < warm.size(); ++d)
+        m_x[d] = m_problem.periodic(d) ? wrapInto(warm[d], lb[d], ub[d] - lb[d]) : std::clamp(warm[d], lb[d], ub[d]);
+    m_start = m_x;  // m_x is refined in place
+    long long spent = 0;
+    return refineHere(m_start, spent) == 0;
 }
 
 bool RefinementHook::nearTrap(const Eigen::Ref<const Eigen::VectorXd>& x) const

@@ -1,6 +1,8 @@
 #pragma once
 // When IK-PSO refines, and from where: the swarm's hook between iterations (IkSolver owns one).
 //
+// - A warm start (tracking: a gait's previous frame, a dragged target): refined alone before the swarm, which
+//   searches only when that fails.
 // - A new swarm (the first evaluation, each restart): the refiner starts from its best particle at once, and, while
 //   that lands in a local minimum outside the tolerances (a trap: typically joints pinned on their limits), from the
 //   next-best particles that lie apart from every trap found so far, up to IkSettings::refineStarts.
@@ -39,6 +41,9 @@ public:
     /// Try reach.exact() once the first round of refinements has failed, writing its pose to `witness` (dof values).
     void deferProof(const Reachability& reach, Eigen::VectorXd& witness);
     const Reachability::Verdict& proof() const { return m_proof; }
+    /// Before the swarm, with a warm start: refines that pose (clamped into the bounds) alone. True when it meets
+    /// the goal (solution()); otherwise it is remembered like any other refinement (a trap, or the best effort).
+    bool refineWarmStart(const Eigen::VectorXd& warm);
     bool afterIteration(Swarm& swarm) override;
     bool beforeGivingUp(Swarm& swarm) override;
 
@@ -55,6 +60,8 @@ public:
 private:
     bool refineFreshSwarm(Swarm& swarm);
     bool refineFrom(Swarm& swarm, const Eigen::Ref<const Eigen::VectorXd>& start);
+    /// Refines m_x (which came from `start`) and sorts the outcome: solved, a trap, or progress (returns 0, 1, 2).
+    int refineHere(const Eigen::Ref<const Eigen::VectorXd>& start, long long& spent);
     bool nearTrap(const Eigen::Ref<const Eigen::VectorXd>& x) const;
     void addTrap(const Eigen::Ref<const Eigen::VectorXd>& x);
     bool closeEnough(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness);
@@ -67,7 +74,8 @@ private:
     IkSettings m_settings;
     int m_refinements = 0;
     bool m_solved = false;
-    Eigen::VectorXd m_x;  ///< the pose being refined; the solution once solved
+    Eigen::VectorXd m_x;      ///< the pose being refined; the solution once solved
+    Eigen::VectorXd m_start;  ///< a warm start, clamped into the bounds
     double m_xFitness = 0.0;
     int m_lastIteration = -1;  ///< of the last refinement
     int m_restartsSeen = -1;   ///< the swarm's restart count at the last call (-1: none yet)
