@@ -298,6 +298,50 @@ private Q_SLOTS:
         }
     }
 
+    void aWarmStartIsRefinedAloneFirst()
+    {
+        // Tracking: a target moved a little from the previous pose's is met by refining that pose alone, before any
+        // swarm (no iteration, one refinement, a handful of evaluations).
+        const auto model = twoLink(-90, 135, -150, 0);
+        const Eigen::VectorXd previous = Eigen::Vector2d(0.4, -1.1);
+        const Eigen::Vector2d moved = test::twoLinkTip(L1, L2, 0.41, -1.12);
+        IkSolver solver(model, IkSettings{});
+        PsoControl c;
+        int snapshots = 0;
+        c.onSnapshot = [&](const SwarmSnapshot& s) {
+            ++snapshots;
+            QCOMPARE(s.positions.cols(), 1);  // the one pose the solve used
+            QCOMPARE(s.pointsX.cols(), 1);
+        };
+        const IkResult r = solver.solve(tipAt(moved), c, &previous);
+        QVERIFY(r.converged());
+        QCOMPARE(r.iterations, 0);
+        QCOMPARE(r.refinements, 1);
+        QVERIFY2(r.evaluations <= 12, qPrintable(QString::number(r.evaluations)));
+        QCOMPARE(snapshots, 1);
+        QVERIFY((test::twoLinkTip(L1, L2, r.angles[0], r.angles[1]) - moved).norm() <= 1e-6);
+        // A warm start whose refinement ends in a local minimum (found here by trying poses until the refiner alone
+        // is trapped) hands over to the swarm, which still solves it.
+        const Eigen::Vector2d target = test::twoLinkTip(L1, L2, 1.2, -0.3);
+        IkProblem problem(model, 1);
+        QVERIFY(problem.setGoal(tipAt(target)).isEmpty());
+        Refiner refiner(problem);
+        Eigen::VectorXd trapped;
+        for (int a = 0; a <= 20 && trapped.size() == 0; ++a)
+            for (int b = 0; b <= 20 && trapped.size() == 0; ++b) {
+                Eigen::VectorXd x = Eigen::Vector2d((-90 + 225.0 * a / 20) * kDeg, -150.0 * b / 20 * kDeg);
+                const Eigen::VectorXd start = x;
+                const Refiner::Outcome o = refiner.refine(x, IkSettings{}.refineMaxIterations);
+                if (o.atMinimum && o.residual > 1e-3)
+                    trapped = start;
+            }
+        QVERIFY(trapped.size() == 2);
+        const IkResult fallback = solver.solve(tipAt(target), {}, &trapped);
+        QVERIFY(fallback.converged());
+        QVERIFY(fallback.refinements >= 2);
+        QVERIFY((test::twoLinkTip(L1, L2, fallback.angles[0], fallback.angles[1]) - target).norm() <= 1e-6);
+    }
+
     void rerootedChainCarriesThePoseOver()
     {
         // Put the swing foot flat on the ground, then root the model at that foot: every point stays put.
