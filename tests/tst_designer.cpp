@@ -256,8 +256,15 @@ private Q_SLOTS:
         particles->setValue(40);  // as typing 40 and pressing Enter does
         QVERIFY(settle(doc));
         QCOMPARE(doc->project().gait.ik.pso.particles, 40);
-        QVERIFY(doc->snapshot());
+        // The re-solve starts from the last pose and its refinement alone converges (a swarm of one is drawn); the
+        // paper's swarm, stepped, shows the new size.
+        QVERIFY(doc->ikResult() && doc->ikResult()->converged());
+        QSignalSpy snaps(doc, &Document::snapshotChanged);
+        doc->startStepping();
+        QTRY_VERIFY_WITH_TIMEOUT(snaps.size() >= 1 && doc->snapshot() && doc->snapshot()->iteration == 0, 5000);
         QCOMPARE(doc->snapshot()->positions.cols(), 40);  // the solver's swarm has 40 particles
+        doc->cancel();
+        QVERIFY(settle(doc));
         // Out of range: refused with the limit named, the old value kept.
         auto* c1 = qobject_cast<NumberBox*>(form->editor(form->indexOf(QStringLiteral("pso.c1"))));
         c1->setValue(9);

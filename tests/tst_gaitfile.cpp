@@ -60,6 +60,27 @@ std::vector<SwingKeyframe> someKeyframes()
 class TestGaitFile : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    void aProjectWithTheOldRefineBelowMOpens()
+    {
+        // Projects saved before the solver scaled with the robot hold pso.refine_below_m (metres): read and dropped.
+        QJsonObject root = projectToJson(defaultProject());
+        QJsonObject pso = root.value(QLatin1String("pso")).toObject();
+        QVERIFY(pso.contains(QLatin1String("refine_below")));
+        pso.remove(QLatin1String("refine_below"));
+        pso.insert(QLatin1String("refine_below_m"), 0.02);
+        root.insert(QLatin1String("pso"), pso);
+        const ProjectLoad l = parseProject(QJsonDocument(root).toJson(), QStringLiteral("old.json"));
+        QVERIFY2(l.project, qPrintable(l.error));
+        QVERIFY(*l.project == defaultProject());
+        // Beside the new key it is what it is now: an unknown field.
+        pso.insert(QLatin1String("refine_below"), 1.0);
+        root.insert(QLatin1String("pso"), pso);
+        const ProjectLoad both = parseProject(QJsonDocument(root).toJson(), QStringLiteral("new.json"));
+        QVERIFY(!both.project);
+        QVERIFY2(both.error.contains(QLatin1String("pso.refine_below_m = 0.02: unknown field")),
+                 qPrintable(both.error));
+    }
+
     void jsonRoundTrip()
     {
         QTemporaryDir dir;

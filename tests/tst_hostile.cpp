@@ -534,12 +534,16 @@ private Q_SLOTS:
     }
 
     /// A solve at the bounds (minutes of work) shows progress and stops on Ctrl-C with the best so far, flagged.
+    /// The goals conflict (the swing foot near the floor, the COM 0.3 m ahead of the stance ankle) but nothing
+    /// proves them out of reach up front, so the swarm searches its whole budget (a target 5 m away would be proven
+    /// unreachable and stop at once).
     void ctrlCStopsALongSolve()
     {
         QProcess p;
-        p.start(kCli, {QStringLiteral("solve"), QStringLiteral("--target"), QStringLiteral("5,5"),
-                       QStringLiteral("--particles"), QStringLiteral("1000"), QStringLiteral("--iterations"),
-                       QStringLiteral("100000"), QStringLiteral("--stall"), QStringLiteral("0")});
+        p.start(kCli, {QStringLiteral("solve"), QStringLiteral("--target"), QStringLiteral("0.05,0.02"),
+                       QStringLiteral("--com"), QStringLiteral("0.3,0.1"), QStringLiteral("--particles"),
+                       QStringLiteral("1000"), QStringLiteral("--iterations"), QStringLiteral("100000"),
+                       QStringLiteral("--stall"), QStringLiteral("0")});
         QVERIFY(p.waitForStarted());
         QByteArray err;
         QTRY_VERIFY_WITH_TIMEOUT((err += p.readAllStandardError()).contains("solve: iteration"), 20000);

@@ -43,6 +43,7 @@ public:
     {
         m_inner->evaluate(q, ws);
     }
+    double lengthScale() const override { return m_inner->lengthScale(); }
 
 private:
     std::shared_ptr<const ChainModel> m_inner;
@@ -95,9 +96,49 @@ private Q_SLOTS:
         qInfo("mean FK evaluations per solve: %.1f", double(evaluations) / targets);
     }
 
+    void refinementTriesDistinctParticlesBeforeTheSwarmSteps()
+    {
+        // A 3-link arm with limits: from the swarm's best initial particle the refinement sometimes ends in a local
+        // minimum with joints pinned on their limits. The next-best particles apart from it are tried at once, so
+        // no solve needs a swarm step; with one start only, the same targets wait for the swarm.
+        ChainDescription c;
+        const double lengths[3] = {0.3, 0.25, 0.15}, lo[3] = {-90, -150, -90}, hi[3] = {135, 0, 90};
+        for (int i = 0; i < 3; ++i)
+            c.links.push_back(
+                {lengths[i], 0.1, lengths[i] / 2, {QStringLiteral("j%1").arg(i), lo[i] * kDeg, hi[i] * kDeg}});
+        const auto model = std::make_shared<ChainModel>(c);
+        std::mt19937_64 rng(20240611);
+        std::vector<Eigen::Vector2d> targets;
+        for (int i = 0; i < 300; ++i) {
+            Eigen::VectorXd q(3);
+            for (int j = 0; j < 3; ++j)
+                q[j] = std::uniform_real_distribution<double>(lo[j] * kDeg, hi[j] * kDeg)(rng);
+            targets.push_back(model->pose(q).point(*model, QStringLiteral("tip")));
+        }
+        int stepped[2] = {0, 0}, multiStart = 0;
+        for (const int starts : {4, 1}) {
+            IkSettings s;
+            s.refineStarts = starts;
+            IkSolver solver(model, s);
+            for (size_t i = 0; i < targets.size(); ++i) {
+                solver.setSeed(std::uint64_t(i) + 1000);
+                const IkResult r = solver.solve(tipAt(targets[i]));
+                QVERIFY2(r.converged(), qPrintable(QStringLiteral("target %1, %2 starts").arg(i).arg(starts)));
+                QVERIFY(withinLimits(*model, r.angles));
+                QVERIFY((model->pose(r.angles).point(*model, QStringLiteral("tip")) - targets[i]).norm() <= 1e-6);
+                stepped[starts == 1] += r.iterations > 0;
+                multiStart += starts == 4 && r.iterations == 0 && r.refinements >= 2;
+            }
+        }
+        QVERIFY2(multiStart >= 3, qPrintable(QString::number(multiStart)));  // the later starts did land
+        QCOMPARE(stepped[0], 0);
+        QVERIFY2(stepped[1] >= 3, qPrintable(QString::number(stepped[1])));
+    }
+
     void unreachableGivesTrueResidual()
     {
-        // No joint limits: the best effort points the straight arm at the target, |t| - (l1 + l2) short.
+        // No joint limits: the best effort points the straight arm at the target, |t| - (l1 + l2) short, proven at
+        // once (no iteration).
         const auto model = twoLink(-180, 180, -180, 180);
         IkSolver solver(model, IkSettings{});
         std::mt19937_64 rng(11);
@@ -108,8 +149,9 @@ private Q_SLOTS:
             solver.setSeed(std::uint64_t(i) + 1);
             const IkResult r = solver.solve(tipAt(target));
             QVERIFY2(!r.converged(), qPrintable(nameOf(r.status)));
-            QVERIFY(r.status == StopReason::Stalled || r.status == StopReason::MaxIterations);
-            QVERIFY2(std::abs(r.residual - (d - (L1 + L2))) <= 1e-6,
+            QCOMPARE(r.status, StopReason::Unreachable);
+            QCOMPARE(r.iterations, 0);
+            QVERIFY2(std::abs(r.residual - (d - (L1 + L2))) <= 1e-9,
                      qPrintable(QStringLiteral("target %1: residual %2, expected %3")
                                     .arg(i)
                                     .arg(r.residual, 0, 'g', 12)
@@ -119,8 +161,22 @@ private Q_SLOTS:
         }
         // Inside the inner workspace boundary: |t| < l1 - l2. The folded arm is (l1 - l2) - |t| short.
         const IkResult inner = solver.solve(tipAt({0.03, 0.0}));
-        QVERIFY(!inner.converged());
-        QVERIFY2(std::abs(inner.residual - (0.1 - 0.03)) <= 1e-6, qPrintable(QString::number(inner.residual, 'g', 12)));
+        QCOMPARE(inner.status, StopReason::Unreachable);
+        QVERIFY2(std::abs(inner.residual - (0.1 - 0.03)) <= 1e-9, qPrintable(QString::number(inner.residual, 'g', 12)));
+    }
+
+    void notFoundIsStalledNotUnreachable()
+    {
+        // The tip out along +x with the upper arm straight up: no pose meets both, but each target alone is
+        // reachable, so nothing is proven: the solve stalls out with its best effort.
+        const auto model = twoLink(-180, 180, -180, 180);
+        IkGoal g = tipAt({0.45, 0.0});
+        g.angles.push_back({QStringLiteral("shoulder_abs"), 90 * kDeg});
+        const IkResult r = IkSolver(model, IkSettings{}).solve(g);
+        QCOMPARE(r.status, StopReason::Stalled);
+        QCOMPARE(r.restarts, 4);
+        QCOMPARE(r.unreachableBy, 0.0);
+        QVERIFY(r.message.isEmpty());
     }
 
     void limitsMakeATargetUnreachable()
@@ -231,6 +287,50 @@ private Q_SLOTS:
         }
     }
 
+    void aWarmStartIsRefinedAloneFirst()
+    {
+        // Tracking: a target moved a little from the previous pose's is met by refining that pose alone, before any
+        // swarm (no iteration, one refinement, a handful of evaluations).
+        const auto model = twoLink(-90, 135, -150, 0);
+        const Eigen::VectorXd previous = Eigen::Vector2d(0.4, -1.1);
+        const Eigen::Vector2d moved = test::twoLinkTip(L1, L2, 0.41, -1.12);
+        IkSolver solver(model, IkSettings{});
+        PsoControl c;
+        int snapshots = 0;
+        c.onSnapshot = [&](const SwarmSnapshot& s) {
+            ++snapshots;
+            QCOMPARE(s.positions.cols(), 1);  // the one pose the solve used
+            QCOMPARE(s.pointsX.cols(), 1);
+        };
+        const IkResult r = solver.solve(tipAt(moved), c, &previous);
+        QVERIFY(r.converged());
+        QCOMPARE(r.iterations, 0);
+        QCOMPARE(r.refinements, 1);
+        QVERIFY2(r.evaluations <= 12, qPrintable(QString::number(r.evaluations)));
+        QCOMPARE(snapshots, 1);
+        QVERIFY((test::twoLinkTip(L1, L2, r.angles[0], r.angles[1]) - moved).norm() <= 1e-6);
+        // A warm start whose refinement ends in a local minimum (found here by trying poses until the refiner alone
+        // is trapped) hands over to the swarm, which still solves it.
+        const Eigen::Vector2d target = test::twoLinkTip(L1, L2, 1.2, -0.3);
+        IkProblem problem(model, 1);
+        QVERIFY(problem.setGoal(tipAt(target)).isEmpty());
+        Refiner refiner(problem);
+        Eigen::VectorXd trapped;
+        for (int a = 0; a <= 20 && trapped.size() == 0; ++a)
+            for (int b = 0; b <= 20 && trapped.size() == 0; ++b) {
+                Eigen::VectorXd x = Eigen::Vector2d((-90 + 225.0 * a / 20) * kDeg, -150.0 * b / 20 * kDeg);
+                const Eigen::VectorXd start = x;
+                const Refiner::Outcome o = refiner.refine(x, IkSettings{}.refineMaxIterations);
+                if (o.atMinimum && o.residual > 1e-3)
+                    trapped = start;
+            }
+        QVERIFY(trapped.size() == 2);
+        const IkResult fallback = solver.solve(tipAt(target), {}, &trapped);
+        QVERIFY(fallback.converged());
+        QVERIFY(fallback.refinements >= 2);
+        QVERIFY((test::twoLinkTip(L1, L2, fallback.angles[0], fallback.angles[1]) - target).norm() <= 1e-6);
+    }
+
     void rerootedChainCarriesThePoseOver()
     {
         // Put the swing foot flat on the ground, then root the model at that foot: every point stays put.
@@ -312,11 +412,16 @@ private Q_SLOTS:
             if (snap.iteration >= 50)
                 source.request_stop();
         };
-        const IkResult r = solver.solve(tipAt({2.0, 0.0}), c);
+        IkGoal g = tipAt({0.45, 0.0});  // with the upper arm straight up: met by no pose, proven by nothing
+        g.angles.push_back({QStringLiteral("shoulder_abs"), 90 * kDeg});
+        const IkResult r = solver.solve(g, c);
         QCOMPARE(r.status, StopReason::Cancelled);
         QCOMPARE(r.iterations, 50);
         QVERIFY(snapshots >= 50);
-        QVERIFY(std::abs(r.residual - 1.5) < 1e-3);  // the best so far, with its true residual
+        // The best so far, with its true residual: the tip's distance from the target, as the model places it.
+        QVERIFY(
+            std::abs((model->pose(r.angles).point(*model, QStringLiteral("tip")) - Eigen::Vector2d(0.45, 0.0)).norm() -
+                     r.residual) < 1e-12);
     }
 };
 

@@ -14,6 +14,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <numbers>
@@ -76,16 +77,18 @@ private Q_SLOTS:
         QTest::addColumn<quint64>("hash");
         QTest::addColumn<int>("frame");
         QTest::addColumn<QList<double>>("angles");
-        // Recorded from the build before keyframes (34404bf, GCC 12.2 Release, x86-64): walkHash() of the walk and
-        // one frame's angles exactly.
+        // walkHash() of the walk and one frame's angles exactly (GCC 12.2 Release, x86-64). First recorded from the
+        // build before keyframes (34404bf), which the keyframe code reproduced bit for bit; re-recorded when issue 9's
+        // solver (a warm start refined alone first) took the walk from 14236 to 2146 evaluations: the same
+        // poses to about 1e-12 rad, other last bits.
         QTest::addRow("built-in project (version 1)")
-            << QString::fromLatin1(kDefaultProjectResource) << 465 << 14236LL << quint64(0x677b039889f226b3ull) << 150
-            << QList<double>{0x1.f92e42c3749aap-2, -0x1.1494698e9b8e1p+0, 0x1.2c91c76351c25p-1,
-                             0x1.7b16bbfc87205p-1, -0x1.ed7e3fcf69857p-1, 0x1.c99e5dbf50355p-3};
+            << QString::fromLatin1(kDefaultProjectResource) << 465 << 2146LL << quint64(0x48d63752766118abull) << 150
+            << QList<double>{0x1.f92e42c3740bap-2, -0x1.1494698e9b6a3p+0, 0x1.2c91c76351b65p-1,
+                             0x1.7b16bbfc86d83p-1, -0x1.ed7e3fcf69541p-1, 0x1.c99e5dbf5073ap-3};
         QTest::addRow("tests/data/walk-v1.json")
-            << QStringLiteral(GAITSWARM_TEST_DATA "/walk-v1.json") << 490 << 14951LL << quint64(0x400faf91208dbbdaull)
-            << 200 << QList<double>{0x1.a153c02f2efa5p-2, -0x1.0af8da049e8dcp+0, 0x1.4547e9495f768p-1,
-                                    0x1.5565a9d417174p-1, -0x1.05edcbf829095p+0, 0x1.6cec039030418p-2};
+            << QStringLiteral(GAITSWARM_TEST_DATA "/walk-v1.json") << 490 << 2211LL << quint64(0xaabfdd128f383ed9ull)
+            << 200 << QList<double>{0x1.a153c02f2db83p-2, -0x1.0af8da049e173p+0, 0x1.4547e9495f1cap-1,
+                                    0x1.5565a9d41650fp-1, -0x1.05edcbf828851p+0, 0x1.6cec03902fa56p-2};
     }
     void oldProjectsReproduceTheirOldWalksBitForBit()
     {
@@ -100,6 +103,17 @@ private Q_SLOTS:
         QVERIFY(l.project->gait.keyframes.empty());
         const GaitOutcome o = generateGait(l.project->robot, l.project->gait);
         QVERIFY2(o.gait, qPrintable(o.error));
+        QString now = QStringLiteral("now: %1 frames, %2 evaluations, hash 0x%3, frame %4:")
+                          .arg(o.gait->frames.size())
+                          .arg(o.gait->quality.evaluations)
+                          .arg(test::walkHash(*o.gait), 16, 16, QChar(u'0'))
+                          .arg(frame);
+        for (int j = 0; j < 6; ++j) {
+            char hex[40];
+            std::snprintf(hex, sizeof hex, " %a", o.gait->frames[size_t(frame)].angles[j]);
+            now += QLatin1StringView(hex);
+        }
+        qInfo("%s", qPrintable(now));  // what to record when a deliberate solver change moves the walk
         QCOMPARE(int(o.gait->frames.size()), frames);
         QCOMPARE(o.gait->quality.evaluations, evaluations);
         for (int j = 0; j < 6; ++j)

@@ -8,56 +8,6 @@
 
 namespace gs {
 
-/// Runs the local refinement between swarm iterations and once more before the swarm gives up.
-class IkSolver::Hook final : public SwarmHook {
-public:
-    explicit Hook(IkSolver& s)
-        : m_s(s)
-    {
-    }
-    int refinements = 0;
-    bool solved = false;  ///< a refinement met the tolerances: m_s.m_x holds that pose
-    double solvedFitness = 0.0;
-
-    bool afterIteration(Swarm& swarm) override
-    {
-        if (!m_s.m_settings.refine || !swarm.bestImprovedLastStep())
-            return false;
-        if (m_lastIteration >= 0 && swarm.iteration() - m_lastIteration < m_s.m_settings.refineEvery)
-            return false;
-        // Judged on the targets alone: a reference pull must not keep a nearly exact pose from refinement.
-        const double threshold = m_s.m_settings.refineBelow * m_s.m_settings.refineBelow * m_s.m_problem.weightSum();
-        const double cost =
-            m_s.m_problem.hasPull() ? m_s.m_problem.targetCostAt(swarm.bestPosition()) : swarm.bestFitness();
-        if (cost > threshold)
-            return false;
-        return refineBest(swarm);
-    }
-    bool beforeGivingUp(Swarm& swarm) override
-    {
-        if (!m_s.m_settings.refine || m_lastIteration == swarm.iteration())
-            return false;
-        return refineBest(swarm);
-    }
-
-private:
-    bool refineBest(Swarm& swarm)
-    {
-        m_lastIteration = swarm.iteration();
-        ++refinements;
-        m_s.m_x = swarm.bestPosition();
-        const Refiner::Outcome o = m_s.m_refiner->refine(m_s.m_x, m_s.m_settings.refineMaxIterations);
-        solved = m_s.m_problem.withinTolerance({o.residual, o.angleResidual});
-        // With a reference pull the exact pose may score worse than the swarm's compromise; it is the answer
-        // all the same (targets first), and the swarm keeps searching from its own best otherwise.
-        solvedFitness = m_s.m_problem.hasPull() ? m_s.m_problem.fitnessAt(m_s.m_x) : o.fitness;
-        swarm.offerBest(m_s.m_x, solvedFitness, 0);
-        return solved;
-    }
-    IkSolver& m_s;
-    int m_lastIteration = -1;
-};
-
 IkSolver::IkSolver(std::shared_ptr<const KinematicModel> model, const IkSettings& settings)
     : m_model(std::move(model))
     , m_settings(settings)
@@ -66,7 +16,8 @@ IkSolver::IkSolver(std::shared_ptr<const KinematicModel> model, const IkSettings
 {
     m_problem.setTolerances(m_settings.tolerance, m_settings.angleTolerance);
     m_swarm = std::make_unique<Swarm>(m_problem, m_settings.pso);
-    m_x.resize(m_model->dof());
+    m_reach = std::make_unique<Reachability>(*m_model, m_problem.lowerBounds(), m_problem.upperBounds());
+    m_witness.resize(m_model->dof());
 }
 
 void IkSolver::setSeed(std::uint64_t seed)
@@ -90,6 +41,7 @@ QString IkSolver::setLimits(const Eigen::VectorXd& lower, const Eigen::VectorXd&
     if (QString e = m_problem.setBounds(lower, upper); !e.isEmpty())
         return e;
     m_swarm = std::make_unique<Swarm>(m_problem, m_settings.pso);  // the swarm copies its bounds
+    m_reach = std::make_unique<Reachability>(*m_model, m_problem.lowerBounds(), m_problem.upperBounds());
     return QString();
 }
 
@@ -115,11 +67,54 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
         r.message = error;
         return r;
     }
-    if (!m_refiner)
+    if (!m_refiner) {
         m_refiner = std::make_unique<Refiner>(m_problem);
+        m_hook = std::make_unique<RefinementHook>(m_problem, *m_refiner);
+    }
+    m_hook->reset(m_settings);
     m_problem.resetEvaluationCount();
+    RefinementHook& hook = *m_hook;
 
-    Hook hook(*this);
+    // A proof that no pose reaches the goal: the rings first (no trigonometry); the exact cases when they prove
+    // something, or later, once the first refinements have failed (the hook).
+    Reachability::Verdict proof = m_reach->quick(m_problem);
+    if (proof.proven)  // the tightest bound, and the closest pose when it is known
+        proof = m_reach->exact(m_problem, m_witness);
+    if (proof.proven && proof.optimalPose && !control.stop.stop_requested()) {
+        // The closest pose is known: the answer, without a search.
+        r.angles = m_witness;
+        r.fitness = m_problem.fitnessAt(r.angles);
+        return finish(r, StopReason::Unreachable, proof, t0);
+    }
+    if (proof.proven)
+        hook.setProof(proof);
+    else if (m_reach->hasExact(m_problem))
+        hook.deferProof(*m_reach, m_witness);
+
+    if (warmStart && m_settings.refine && !proof.proven && !control.stop.stop_requested() &&
+        hook.refineWarmStart(*warmStart)) {
+        // Tracking (a gait frame after frame, a target dragged): the previous pose, refined alone, met the goal;
+        // the swarm searches only when it does not.
+        r.angles = hook.solution();
+        r.fitness = hook.solutionFitness();
+        r.refinements = hook.refinements();
+        if (control.recordHistory)
+            r.history = {r.fitness};
+        if (control.onSnapshot) {  // the one pose the solve used, drawn as a swarm of one
+            SwarmSnapshot snap;
+            snap.evaluations = m_problem.evaluationCount();
+            snap.bestFitness = r.fitness;
+            snap.positions = r.angles;
+            snap.fitness = Eigen::VectorXd::Constant(1, r.fitness);
+            snap.best = r.angles;
+            m_problem.modelPoints(snap.positions, snap.pointsX, snap.pointsY);
+            snap.bestPointsX = snap.pointsX.col(0);
+            snap.bestPointsY = snap.pointsY.col(0);
+            control.onSnapshot(snap);
+        }
+        return finish(r, StopReason::Converged, proof, t0);
+    }
+
     PsoResult pr;
     if (control.onSnapshot) {  // the same control, with every particle's model points added to each snapshot
         PsoControl drawn = control;
@@ -137,23 +132,50 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
         pr = m_swarm->run(control, &hook, warmStart);
     }
 
-    r.angles = hook.solved ? m_x : pr.best;
-    r.fitness = hook.solved ? hook.solvedFitness : pr.bestFitness;
+    if (hook.solved()) {
+        r.angles = hook.solution();
+        r.fitness = hook.solutionFitness();
+    } else if (hook.bestTrapFitness() < pr.bestFitness) {  // a refinement's local minimum the swarm never beat
+        r.angles = hook.bestTrap();
+        r.fitness = hook.bestTrapFitness();
+    } else {
+        r.angles = pr.best;
+        r.fitness = pr.bestFitness;
+    }
+    proof = hook.proof();
+    const bool optimal = proof.proven && r.fitness <= proof.costBound * (1.0 + 1e-9);
+    if (!hook.solved() && !optimal && m_settings.refine && pr.reason != StopReason::Cancelled) {
+        // The best effort, polished to its minimum: the search gave crawling refinements up early.
+        const Refiner::Outcome o = m_refiner->refine(r.angles, m_settings.refineMaxIterations, false);
+        r.fitness = m_problem.hasPull() ? m_problem.fitnessAt(r.angles) : o.fitness;
+    }
     r.iterations = pr.iterations;
-    r.refinements = hook.refinements;
+    r.restarts = pr.restarts;
+    r.refinements = hook.refinements();
     r.history = pr.history;
+    StopReason reason = pr.reason;
+    if (proof.proven && reason != StopReason::Cancelled)
+        reason = StopReason::Unreachable;
+    else if (reason == StopReason::Converged)  // the swarm or a refinement said so: checked below
+        reason = StopReason::MaxIterations;
+    return finish(r, reason, proof, t0);
+}
+
+IkResult& IkSolver::finish(IkResult& r, StopReason reason, const Reachability::Verdict& proof,
+                           std::chrono::steady_clock::time_point t0)
+{
     const GoalErrors errors = m_problem.errorsAt(r.angles);
     r.residual = errors.point;
     r.angleResidual = errors.angle;
     m_problem.achievedAt(r.angles, r.achieved, r.achievedAngles, r.com);
-    // Honesty: the status says converged only when the residuals really are within the tolerances.
+    // Honesty: the status says converged only when the residuals really are within the tolerances (a proof can
+    // never be wrong about that: it demands a gap beyond the tolerance).
     const bool within = m_problem.withinTolerance(errors);
-    if (pr.reason == StopReason::Converged && !within)
-        r.status = StopReason::MaxIterations;
-    else if (within && pr.reason != StopReason::Cancelled)
-        r.status = StopReason::Converged;
-    else
-        r.status = pr.reason;
+    r.status = within && reason != StopReason::Cancelled ? StopReason::Converged : reason;
+    if (r.status == StopReason::Unreachable) {
+        r.unreachableBy = proof.gap;
+        r.message = m_reach->explain(m_problem, proof);
+    }
     r.evaluations = m_problem.evaluationCount();
     r.timeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;

@@ -75,7 +75,12 @@ ParametersRead readGaitParameters(const QJsonObject& root, const QString& fileLa
         }
     }
     if (r.ok() && root.contains(QLatin1String("pso"))) {
-        const QJsonObject o = r.object(root, "pso", QString());
+        QJsonObject o = r.object(root, "pso", QString());
+        // Files of the version before the solver scaled with the robot carry refine_below_m, an absolute length the
+        // solver no longer has (refine_below, a fraction of the robot's length, replaced it). It only chose when
+        // the refinement starts, never what counts as converged, so it is read and dropped: the file still opens.
+        if (o.value(QLatin1String("refine_below_m")).isDouble() && !o.contains(QLatin1String("refine_below")))
+            o.remove(QLatin1String("refine_below_m"));
         if (r.ok() && o.contains(QLatin1String("preset"))) {  // first: the keys beside it override the preset's
             const QString name = r.string(o, "preset", QStringLiteral("pso"));
             const std::optional<PsoSettings> preset = withPsoPreset(name, p.ik.pso);

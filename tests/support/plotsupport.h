@@ -106,19 +106,22 @@ inline QPalette darkPalette()
     return p;
 }
 
-/// A two-link arm (0.3 m, 0.2 m) with limits and a target out of its reach: the swarm stalls and restarts.
+/// A solve of an arm's tip with every iteration's snapshot recorded, and where its swarm restarted.
 struct RestartingSolve {
     IkResult result;
     std::vector<SwarmSnapshot> snapshots;  // every iteration's
     QVector<int> restartIterations;        // truth: where SwarmSnapshot::restarts increments
 };
 
+/// Arm links (length, mass, centre of mass offset, joint limits in radians): 0.3 m, 0.2 m and, with a wrist, 0.1 m.
 inline RestartingSolve solveArm(double shoulderLo, double shoulderHi, double elbowLo, double elbowHi,
-                                const IkSettings& s, Eigen::Vector2d target)
+                                const IkSettings& s, Eigen::Vector2d target, bool wrist = false)
 {
     ChainDescription c;
     c.links.push_back({0.3, 0.1, 0.15, {QStringLiteral("shoulder"), shoulderLo, shoulderHi}});
     c.links.push_back({0.2, 0.1, 0.10, {QStringLiteral("elbow"), elbowLo, elbowHi}});
+    if (wrist)
+        c.links.push_back({0.1, 0.05, 0.05, {QStringLiteral("wrist"), -0.5, 0.5}});
     IkSolver solver(std::make_shared<ChainModel>(c), s);
     IkGoal goal;
     goal.points.push_back({QStringLiteral("tip"), target});
@@ -137,7 +140,10 @@ inline RestartingSolve solveArm(double shoulderLo, double shoulderHi, double elb
     return out;
 }
 
-/// Out of reach (0.95 m away, reach 0.5 m), short stalls: two restarts, never converges.
+/// Out of the limits' reach, short stalls: two restarts, never converges. The target (-0.45, 0) m is inside the
+/// three-link arm's ring (0.45 m from its base, reach 0.6 m) but behind it, where a shoulder within +-2 rad cannot
+/// turn the arm: nothing the solver proves up front (it proves out-of-reach goals of two joints exactly, and would
+/// stop at once), so the swarm searches, stalls and restarts.
 inline RestartingSolve restartingSolve()
 {
     IkSettings s;
@@ -147,7 +153,7 @@ inline RestartingSolve restartingSolve()
     s.pso.stallIterations = 12;
     s.pso.restarts = 4;
     s.pso.seed = 7;
-    return solveArm(-2.0, 2.0, -2.5, 2.5, s, {0.9, 0.3});
+    return solveArm(-2.0, 2.0, -2.5, 2.5, s, {-0.45, 0.0}, true);
 }
 
 /// Within reach, the elbow limited to one side: the IK defaults without refinement (ring, 50-iteration stalls,
