@@ -262,12 +262,16 @@ void TestPlots::problemFramesAreRed()
             QCOMPARE(v[i], (notConverged.count(i) || i == unstable) ? 1.0 : 0.0);
     }
     // On screen: red-tinted at the problem frames, the plain background elsewhere (top of the torque panel, which
-    // the padded range keeps free of curves).
+    // the padded range keeps free of curves; under the panel's title where that covers the top).
     const QImage img = plots.customPlot()->grab().toImage();
     QCPAxisRect* rect = plots.axisRect(Panel::Torque);
+    const QCPItemText* title = plots.title(Panel::Torque);
+    const QFontMetrics fm(title->font());
+    const double titleRight = rect->left() + fm.horizontalAdvance(title->text()) + 12;
+    const double titleBottom = rect->top() + fm.height() + 4;
     const auto at = [&](int frame) {
         const double px = rect->axis(QCPAxis::atBottom)->coordToPixel(gait.frames[size_t(frame)].time);
-        return pixelAt(img, QPointF(px, rect->top() + 2));
+        return pixelAt(img, QPointF(px, px < titleRight ? titleBottom + 2 : rect->top() + 2));
     };
     for (const QColor c : {at(6), at(130), at(unstable)})
         QVERIFY2(c.red() > c.green() + 40 && c.red() > c.blue() + 40, qPrintable(c.name()));

@@ -177,10 +177,11 @@ void GaitPlots::buildPanels()
         rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
         rect->setRangeDrag(Qt::Horizontal);
         rect->setRangeZoom(Qt::Horizontal);
-        rect->setMinimumSize(0, 40);
+        rect->setMinimumSize(0, 30);  // four panels and the legend fit the default 300 px dock
         QCPAxis* x = rect->axis(QCPAxis::atBottom);
         QCPAxis* y = rect->axis(QCPAxis::atLeft);
-        y->setLabel(tr(kPanels[i].label));
+        // The panel's name and unit as a title inside it (below), not as the value axis' label: a rotated label is
+        // longer than a short panel is high, and neighbouring panels' labels then overlap.
         y->ticker()->setTickCount(3);
         x->ticker()->setTickCount(8);
         QCPAxis* marks = rect->axis(QCPAxis::atRight);  // hidden: 0..1 for the red shading
@@ -228,6 +229,16 @@ void GaitPlots::buildPanels()
         for (QCPItemPosition* p : {c->point1, c->point2})
             p->setAxes(m_rects[size_t(i)]->axis(QCPAxis::atBottom), m_rects[size_t(i)]->axis(QCPAxis::atLeft));
         m_cursors[size_t(i)] = c;
+        auto* title = new QCPItemText(m_plot);
+        title->setLayer(QStringLiteral("overlay"));
+        title->setClipAxisRect(m_rects[size_t(i)]);
+        title->position->setType(QCPItemPosition::ptAxisRectRatio);
+        title->position->setAxisRect(m_rects[size_t(i)]);
+        title->position->setCoords(0.0, 0.0);
+        title->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+        title->setPadding(QMargins(4, 1, 4, 1));
+        title->setText(tr(kPanels[i].label));
+        m_titles[size_t(i)] = title;
     }
 
     // One legend above the panels: the colours mean the same in every panel. Its entries are data-less proxies.
@@ -271,6 +282,7 @@ void GaitPlots::relayout()
         QCPAxisRect* r = m_rects[size_t(i)];
         r->setVisible(m_visible[size_t(i)]);
         m_cursors[size_t(i)]->setVisible(m_visible[size_t(i)] && !isEmpty());
+        m_titles[size_t(i)]->setVisible(m_visible[size_t(i)]);
         if (m_visible[size_t(i)]) {
             grid->addElement(row++, 0, r);
             last = i;
@@ -516,6 +528,12 @@ void GaitPlots::applyColours()
     }
     for (QCPItemStraightLine* c : m_cursors)
         c->setPen(QPen(fg, 1.5));
+    QColor titleBack = plotstyle::background(pal);
+    titleBack.setAlpha(210);  // over a curve, the title stays legible and the curve shows through
+    for (QCPItemText* t : m_titles) {
+        t->setColor(fg);
+        t->setBrush(titleBack);
+    }
     // Legend proxies, in the order of their entries.
     const QPen proxyPens[] = {QPen(plotstyle::kLeft, 2),    QPen(plotstyle::kRight, 2),  refPen,
                               QPen(plotstyle::kCom, 2),     QPen(plotstyle::kZmp, 2),    bandEdge,

@@ -24,6 +24,7 @@ class QCPGraph;
 class QCPLegend;
 class QCPItemRect;
 class QCPItemStraightLine;
+class QCPItemText;
 class QLabel;
 class QStackedLayout;
 class QToolButton;
@@ -74,6 +75,7 @@ public:
     /// The red shading of one panel: one point per frame, 1 for a problem frame, 0 otherwise (step-centred).
     QCPGraph* problemGraph(Panel panel) const { return m_problemGraphs[size_t(panel)]; }
     QCPItemStraightLine* cursor(Panel panel) const { return m_cursors[size_t(panel)]; }
+    QCPItemText* title(Panel panel) const { return m_titles[size_t(panel)]; }  ///< the name and unit, top left
     /// The shaded zone beyond one joint limit (`limit` is one of HipMin .. AnkleMax), in degrees.
     QCPItemRect* outOfRangeShade(Series limit) const { return m_shades[size_t(int(limit) - int(Series::HipMin))]; }
 
@@ -103,6 +105,7 @@ private:
     std::array<QCPAxisRect*, kPanelCount> m_rects{};
     std::array<QCPGraph*, kPanelCount> m_problemGraphs{};
     std::array<QCPItemStraightLine*, kPanelCount> m_cursors{};
+    std::array<QCPItemText*, kPanelCount> m_titles{};
     std::array<QCPGraph*, kSeriesCount> m_series{};
     std::array<QCPItemRect*, 6> m_shades{};  ///< beyond each limit, in Series order HipMin..AnkleMax
     std::vector<QCPGraph*> m_legendProxies;
