@@ -36,7 +36,7 @@ gaitswarm_test(tst_gait LABELS fast SOURCES support/bipedfk.h)
 gaitswarm_test(tst_allocations LABELS fast)
 gaitswarm_test(tst_gaitfile LABELS fast)
 gaitswarm_test(tst_keyframes LABELS fast SOURCES support/walkhash.h)
-gaitswarm_test(tst_fileio LABELS fast)
+gaitswarm_test(tst_fileio LABELS fast SOURCES support/testfiles.h)
 gaitswarm_test(tst_sim LABELS fast)
 gaitswarm_test(tst_protocols LABELS fast)
 gaitswarm_test(tst_streamer LABELS slow SOURCES support/pty.h support/fakeservo.h LIBS util)
@@ -78,7 +78,7 @@ set_tests_properties(tst_plots_dpr2 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offs
 set_tests_properties(tst_streamer tst_cli tst_linkpanel PROPERTIES RUN_SERIAL TRUE)
 # Hostile inputs and a failing machine against both programs (devices, FIFOs, outputs over inputs, full disk,
 # size limits, read-only and vanished folders, SIGKILL, Ctrl-C).
-gaitswarm_test(tst_hostile LABELS cli slow)
+gaitswarm_test(tst_hostile LABELS cli slow SOURCES support/testfiles.h)
 add_dependencies(tst_hostile gaitswarm-cli gaitswarm-render)
 target_compile_definitions(tst_hostile PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gaitswarm-cli>"
                                                GAITSWARM_RENDER="$<TARGET_FILE:gaitswarm-render>")

@@ -7,6 +7,7 @@
 #include "io/gaitcheck.h"
 #include "io/gaitfile.h"
 #include "io/projectfile.h"
+#include "support/testfiles.h"
 
 #include <QDir>
 #include <QFile>
@@ -32,18 +33,8 @@ const Gait& defaultGait()
     return g;
 }
 
-void writeFile(const QString& path, const QByteArray& data)
-{
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    QCOMPARE(f.write(data), data.size());
-}
-
-QByteArray readFile(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
+using test::readFile;
+using test::writeFile;
 
 QJsonObject gaitJson() { return gaitToJson(defaultGait()); }
 

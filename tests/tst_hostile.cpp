@@ -4,6 +4,7 @@
 // the folder byte for byte as it was, with no temporary left behind.
 
 #include "io/gaitfile.h"
+#include "support/testfiles.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -78,18 +79,8 @@ QMap<QString, QByteArray> snapshot(const QString& dir)
     return files;
 }
 
-void writeFile(const QString& path, const QByteArray& data)
-{
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    QCOMPARE(f.write(data), data.size());
-}
-
-QByteArray readFile(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
+using test::readFile;
+using test::writeFile;
 
 bool isRoot() { return ::geteuid() == 0; }
 
