@@ -273,12 +273,21 @@ private Q_SLOTS:
         QCOMPARE(c1->value(), 1.49618);
         QCOMPARE(doc->project().gait.ik.pso.c1, 1.49618);
         // A preset sets every field of the algorithm, keeping the budget and the seed.
+        // (The paper's pure swarm takes seconds over the walk, 121 of 465 frames unconverged: the next edit
+        // supersedes it, so no settle here.)
         QVERIFY(w.psoPanel()->applyPreset(QStringLiteral("paper")));
-        QVERIFY(settle(doc));
         const PsoSettings want = *withPsoPreset(QStringLiteral("paper"), doc->project().gait.ik.pso);
         QVERIFY(doc->project().gait.ik.pso == want);
         QCOMPARE(doc->project().gait.ik.pso.particles, 40);
-        QCOMPARE(c1->value(), 2.0);  // the panel shows it
+        QCOMPARE(c1->value(), 2.0);               // the panel shows it
+        QVERIFY(!doc->project().gait.ik.refine);  // the paper's method: the swarm alone
+        QVERIFY(w.psoPanel()->applyPreset(QStringLiteral("gaitswarm")));
+        QVERIFY(settle(doc));
+        QVERIFY(doc->project().gait.ik.pso == *withPsoPreset(QStringLiteral("gaitswarm"), want));
+        QVERIFY(doc->project().gait.ik.refine);
+        QCOMPARE(c1->value(), 1.49618);
+        doc->undoStack()->undo();  // one undo step a preset
+        QVERIFY(doc->project().gait.ik.pso == want && !doc->project().gait.ik.refine);
     }
 
     void stepOneIteration()

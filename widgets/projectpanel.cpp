@@ -79,7 +79,12 @@ PsoPanel::PsoPanel(Document* doc, QWidget* parent)
     for (const PsoPresetInfo& i : psoPresets()) {
         const QString label = i.name == QLatin1String("gaitswarm") ? tr("GaitSwarm default") : i.name;
         m_presets->addItem(label, i.name);
-        m_presets->setItemData(m_presets->count() - 1, i.description, Qt::ToolTipRole);
+        QString tip = i.description;
+        if (i.name == QLatin1String("paper"))
+            tip += tr(" Turns the refinement off: the paper's swarm alone.");
+        else if (i.name == QLatin1String("gaitswarm"))
+            tip += tr(" Turns the refinement on.");
+        m_presets->setItemData(m_presets->count() - 1, tip, Qt::ToolTipRole);
     }
     m_presets->setObjectName(QStringLiteral("presets"));
     static_cast<QVBoxLayout*>(layout())->insertWidget(0, m_presets);
@@ -99,6 +104,12 @@ bool PsoPanel::applyPreset(const QString& name)
     if (!s)
         return false;
     p.gait.ik.pso = *s;
+    // The paper's IK-PSO has no refinement and GaitSwarm's default has it: in this panel, whose settings drive the
+    // IK, the two presets mean the whole method. (A preset in a file or on the command line sets only the swarm.)
+    if (name == QLatin1String("paper"))
+        p.gait.ik.refine = false;
+    else if (name == QLatin1String("gaitswarm"))
+        p.gait.ik.refine = true;
     m_doc->editProject(p, tr("Apply preset %1").arg(name));
     return true;
 }
