@@ -46,6 +46,7 @@ private Q_SLOTS:
     void convergenceFromTheResultAlone();
     void convergenceFloorAndGaps();
     void convergenceNewSolve();
+    void convergenceOfASolveOfOneEvaluation();
     void devicePixelRatio();
     void images();
 };
@@ -544,6 +545,30 @@ void TestPlots::convergenceNewSolve()
     plot.clear();
     QVERIFY(plot.isEmpty());
     QVERIFY(plot.summary().isEmpty());
+}
+
+void TestPlots::convergenceOfASolveOfOneEvaluation()
+{
+    // A re-solve from the last pose converges by its refinement alone: a history of one point, drawn as a disc.
+    IkResult r;
+    r.status = StopReason::Converged;
+    r.history = {2e-6};
+    r.fitness = 2e-6;
+    ConvergencePlot conv;
+    conv.resize(700, 420);
+    conv.show();
+    conv.setResult(r);
+    conv.customPlot()->replot();
+    // Inside the axis rect only: the legend's sample line has the same colour.
+    const QRect inside = conv.customPlot()->axisRect()->rect().translated(conv.customPlot()->mapTo(&conv, QPoint()));
+    const QImage img = grabbed(conv).copy(inside);
+    QVERIFY2(countNear(img, plotstyle::kLeft) > 20, "the single point is drawn");
+    QVERIFY(conv.summary().contains(QLatin1String("converged")));
+    // Two points again: the line, no disc.
+    r.history = {1e-3, 2e-6};
+    conv.setResult(r);
+    conv.customPlot()->replot();
+    QCOMPARE(conv.customPlot()->graph(0)->scatterStyle().shape(), QCPScatterStyle::ssNone);
 }
 
 void TestPlots::devicePixelRatio()

@@ -237,6 +237,10 @@ void ConvergencePlot::updateRanges()
     QCPAxis* y = m_plot->yAxis;
     const bool empty = isEmpty();
     m_empty->setVisible(empty);
+    // A solve that ends at its first evaluation (a warm start refined alone, the designer's usual re-solve) has one
+    // point: a step line of one point draws nothing, so it gets a disc.
+    m_fitness->setScatterStyle(m_fitness->data()->size() == 1 ? QCPScatterStyle(QCPScatterStyle::ssDisc, 8)
+                                                              : QCPScatterStyle());
     m_summary->setText(summary());
     arrangeHeader();
     if (empty) {
