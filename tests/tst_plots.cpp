@@ -561,7 +561,9 @@ void TestPlots::convergenceOfASolveOfOneEvaluation()
     conv.customPlot()->replot();
     // Inside the axis rect only: the legend's sample line has the same colour.
     const QRect inside = conv.customPlot()->axisRect()->rect().translated(conv.customPlot()->mapTo(&conv, QPoint()));
-    const QImage img = grabbed(conv).copy(inside);
+    const QImage whole = grabbed(conv);
+    const qreal dpr = whole.devicePixelRatio();
+    const QImage img = whole.copy(QRectF(QPointF(inside.topLeft()) * dpr, QSizeF(inside.size()) * dpr).toRect());
     QVERIFY2(countNear(img, plotstyle::kLeft) > 20, "the single point is drawn");
     QVERIFY(conv.summary().contains(QLatin1String("converged")));
     // Two points again: the line, no disc.
