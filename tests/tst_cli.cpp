@@ -282,6 +282,15 @@ private Q_SLOTS:
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QByteArray text = f.readAll();
         QVERIFY(text.contains(",stalled,") || text.contains(",max_iterations,"));
+        // The report says why, status by status, as the file's frames do.
+        QStringList why;
+        for (const char* status : {"stalled", "max_iterations"}) {
+            const qsizetype n = text.count(QByteArray(",") + status + ",");
+            if (n > 0)
+                why << QStringLiteral("%1 %2").arg(n).arg(QLatin1String(status));
+        }
+        QVERIFY2(r.out.contains(QStringLiteral("(the others: %1)").arg(why.join(QStringLiteral(", "))).toUtf8()),
+                 r.out.constData());
     }
 
     void gaitBadInputExitsTwo_data()

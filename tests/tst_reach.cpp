@@ -327,6 +327,38 @@ private Q_SLOTS:
         QCOMPARE(back.gait->frames[4].status, StopReason::Converged);
     }
 
+    void aSwarmBesideAKnownMinimumStallsInsteadOfCreeping()
+    {
+        // docs/gait-file.md's flagged walk: with the COM at 0.13 m and a 25 mm lift, 24 frames need the stance
+        // ankle past its limit. Every refinement there lands on the same boundary minimum, kept from the swarm;
+        // a swarm creeping toward that known minimum is not progress, so each such frame stalls and restarts and
+        // ends `stalled` after its restarts, not after the whole 5000-iteration budget (it did, at 125000
+        // evaluations a frame, before the swarm was told of the minimum).
+        Project p = defaultProject();
+        p.gait.steps = 2;
+        p.gait.liftHeight = 0.025;
+        p.gait.comHeight = 0.13;
+        const GaitOutcome o = generateGait(p.robot, p.gait);
+        QVERIFY2(o.gait, qPrintable(o.error));
+        const IkSettings& s = p.gait.ik;
+        const int bound = (s.pso.restarts + 1) * s.pso.stallIterations * 4;  // generous; the budget is 5000
+        int flagged = 0;
+        for (const GaitFrame& f : o.gait->frames) {
+            if (f.status == StopReason::Converged)
+                continue;
+            ++flagged;
+            QVERIFY2(f.status == StopReason::Stalled && f.iterations <= bound,
+                     qPrintable(QStringLiteral("t = %1 s: %2 after %3 iterations")
+                                    .arg(f.time)
+                                    .arg(nameOf(f.status))
+                                    .arg(f.iterations)));
+        }
+        QCOMPARE(flagged, 24);
+        QVERIFY2(o.gait->quality.evaluations < 400000, qPrintable(QString::number(o.gait->quality.evaluations)));
+        // The best effort is no worse for it: the largest COM error is the boundary's, 3.16 mm.
+        QVERIFY(std::abs(o.gait->quality.maxComError - 0.00316) < 0.00005);
+    }
+
     void setLimitsChangesWhatIsProven()
     {
         // The same target: reachable with the model's limits, proven out of reach once the elbow is held straight.

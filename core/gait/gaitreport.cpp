@@ -3,7 +3,10 @@
 #include "base/units.h"
 #include "kinematics/modelfactory.h"
 
+#include <QStringList>
 #include <QTextStream>
+
+#include <algorithm>
 
 namespace gs {
 
@@ -22,7 +25,19 @@ QString gaitReportText(const Gait& g)
              .arg(q.frames)
              .arg(duration, 0, 'f', 2)
              .arg(g.robot.name);
-    t << QStringLiteral("converged   %1 of %2 frames\n").arg(q.frames - q.framesNotConverged).arg(q.frames);
+    t << QStringLiteral("converged   %1 of %2 frames").arg(q.frames - q.framesNotConverged).arg(q.frames);
+    // Why the others did not, by status: `unreachable` is proven by the geometry, the rest merely not found.
+    QStringList why;
+    for (StopReason r : {StopReason::Unreachable, StopReason::Stalled, StopReason::MaxIterations,
+                         StopReason::TimeBudget, StopReason::Cancelled, StopReason::InvalidInput}) {
+        const auto n =
+            std::count_if(g.frames.begin(), g.frames.end(), [&](const GaitFrame& f) { return f.status == r; });
+        if (n > 0)
+            why << QStringLiteral("%1 %2").arg(n).arg(nameOf(r));
+    }
+    if (!why.isEmpty())
+        t << " (the others: " << why.join(QStringLiteral(", ")) << ')';
+    t << '\n';
     t << QStringLiteral("stable      %1 of %2 frames (COM projection inside the support polygon), min margin %3 m\n")
              .arg(q.frames - q.framesUnstable)
              .arg(q.frames)

@@ -110,6 +110,7 @@ bool RefinementHook::afterIteration(Swarm& swarm)
         return m_deferred && tryDeferredProof(swarm);
     if (swarm.restartsDone() != m_restartsSeen) {  // initialised or scattered anew
         m_restartsSeen = swarm.restartsDone();
+        swarm.noteBestElsewhere(m_trapBestFitness);  // a new swarm gains only by beating the best trap
         if (refineFreshSwarm(swarm))
             return true;
         if (m_deferred && tryDeferredProof(swarm))
@@ -194,6 +195,7 @@ bool RefinementHook::refineFrom(Swarm& swarm, const Eigen::Ref<const Eigen::Vect
         return m_solved;
     }
     swarm.addEvaluations(spent);
+    swarm.noteBestElsewhere(m_trapBestFitness);
     return false;
 }
 

@@ -116,6 +116,14 @@ public:
     void offerBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness, long long evaluationsSpent);
     /// Counts evaluations spent elsewhere (a local search whose point is not offered) against the budget.
     void addEvaluations(long long evaluationsSpent) { m_evaluations += evaluationsSpent; }
+    /// A fitness reached elsewhere and kept from the swarm (a local minimum it must not be pulled into): from now on
+    /// the swarm's progress counts against stalls only once it beats this. Without it, a swarm creeping toward a
+    /// basin already known improves a little every few iterations, never stalls, and runs to its iteration budget.
+    void noteBestElsewhere(double fitness)
+    {
+        if (fitness < m_stallRef)
+            m_stallRef = fitness;
+    }
 
 private:
     double uniform01() { return m_rng.uniform01(); }
