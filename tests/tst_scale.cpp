@@ -116,6 +116,20 @@ Totals compare(std::shared_ptr<const KinematicModel> unit, std::shared_ptr<const
     }
     return t;
 }
+/// Every solve converged; with `exact`, the same counts and angles to 1e-15 rad; otherwise the same counts for
+/// at least 95% of them and angles to 1e-9 rad (floating-point order may differ at other scales).
+void checkAlike(const Totals& t, int count, bool exact)
+{
+    QCOMPARE(t.converged, count);
+    if (exact) {
+        QCOMPARE(t.sameCounts, count);
+        QVERIFY2(t.worstAngle <= 1e-15, qPrintable(QString::number(t.worstAngle)));
+    } else {
+        QVERIFY2(t.sameCounts >= count * 95 / 100, qPrintable(QString::number(t.sameCounts)));
+        QVERIFY2(t.worstAngle <= 1e-9, qPrintable(QString::number(t.worstAngle)));
+    }
+}
+
 }  // namespace
 
 class TestScale : public QObject {
@@ -159,14 +173,7 @@ private Q_SLOTS:
         s.refine = refine;
         const int count = refine ? 200 : 12;
         const Totals t = compare(unit, scaled, k, {QStringLiteral("tip")}, {}, false, s, count, exact);
-        QCOMPARE(t.converged, count);
-        if (exact) {
-            QCOMPARE(t.sameCounts, count);
-            QVERIFY2(t.worstAngle <= 1e-15, qPrintable(QString::number(t.worstAngle)));
-        } else {
-            QVERIFY2(t.sameCounts >= count * 95 / 100, qPrintable(QString::number(t.sameCounts)));
-            QVERIFY2(t.worstAngle <= 1e-9, qPrintable(QString::number(t.worstAngle)));
-        }
+        checkAlike(t, count, exact);
     }
 
     void scaledBipedsSolveAlike_data()
@@ -188,14 +195,7 @@ private Q_SLOTS:
         const int count = 100;
         const Totals t = compare(unit, scaled, k, {QStringLiteral("swing_foot"), QStringLiteral("com")}, {}, false,
                                  IkSettings{}, count, exact);
-        QCOMPARE(t.converged, count);
-        if (exact) {
-            QCOMPARE(t.sameCounts, count);
-            QVERIFY2(t.worstAngle <= 1e-15, qPrintable(QString::number(t.worstAngle)));
-        } else {
-            QVERIFY2(t.sameCounts >= count * 95 / 100, qPrintable(QString::number(t.sameCounts)));
-            QVERIFY2(t.worstAngle <= 1e-9, qPrintable(QString::number(t.worstAngle)));
-        }
+        checkAlike(t, count, exact);
     }
 
     void anglesNeedPointWeightsScaled()
