@@ -4,6 +4,7 @@
 #include "io/gaitfile.h"
 #include "io/projectfile.h"
 #include "io/robotfile.h"
+#include "support/testfiles.h"
 
 #include <QDir>
 #include <QFile>
@@ -29,15 +30,7 @@ const Gait& shortGait()
     return g;
 }
 
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
-QByteArray defaultProjectText() { return readAll(QString::fromLatin1(kDefaultProjectResource)); }
+QByteArray defaultProjectText() { return test::readFile(QString::fromLatin1(kDefaultProjectResource)); }
 
 /// The built-in project as a version-2 file with `keyframes` as its "gait.keyframes".
 QByteArray projectWithKeyframes(const QByteArray& keyframes)
@@ -158,7 +151,7 @@ private Q_SLOTS:
         const QString path = dir.filePath(QStringLiteral("walk.csv"));
         const Gait& g = shortGait();
         QCOMPARE(saveGait(g, path), QString());
-        const QList<QByteArray> lines = readAll(path).split('\n');
+        const QList<QByteArray> lines = test::readFile(path).split('\n');
         QCOMPARE(lines.size(), qsizetype(g.frames.size()) + 2);  // header, frames, final newline
         QVERIFY(lines.last().isEmpty());
         const QStringList header = QString::fromUtf8(lines[0]).split(u',');
@@ -178,7 +171,8 @@ private Q_SLOTS:
             QCOMPARE(col("stable"), QStringLiteral("1"));
         }
         // The report travels beside the CSV.
-        const QJsonObject report = QJsonDocument::fromJson(readAll(path + QStringLiteral(".quality.json"))).object();
+        const QJsonObject report =
+            QJsonDocument::fromJson(test::readFile(path + QStringLiteral(".quality.json"))).object();
         QCOMPARE(report.value(QLatin1String("frames")).toInt(), int(g.frames.size()));
         QCOMPARE(report.value(QLatin1String("ok")).toBool(), true);
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 2);  // no temporary left behind
@@ -222,7 +216,7 @@ private Q_SLOTS:
         p.gait.keyframes = someKeyframes();
         const QString path = dir.filePath(QStringLiteral("k.json"));
         QCOMPARE(saveProjectFile(p, path), QString());
-        const QJsonObject root = QJsonDocument::fromJson(readAll(path)).object();
+        const QJsonObject root = QJsonDocument::fromJson(test::readFile(path)).object();
         QCOMPARE(root.value(QLatin1String("version")).toInt(), 2);
         const QJsonArray written =
             root.value(QLatin1String("gait")).toObject().value(QLatin1String("keyframes")).toArray();
@@ -238,7 +232,7 @@ private Q_SLOTS:
         // No keyframes: an empty array, and back to none.
         p.gait.keyframes.clear();
         QCOMPARE(saveProjectFile(p, path), QString());
-        const QJsonValue empty = QJsonDocument::fromJson(readAll(path))
+        const QJsonValue empty = QJsonDocument::fromJson(test::readFile(path))
                                      .object()
                                      .value(QLatin1String("gait"))
                                      .toObject()
@@ -302,7 +296,8 @@ private Q_SLOTS:
             QCOMPARE(l.gait->frames[i].swingRef, o.gait->frames[i].swingRef);
         // The CSV's report keeps its own format's version: keyframes do not change it.
         QCOMPARE(saveGait(*o.gait, csv), QString());
-        const QJsonObject report = QJsonDocument::fromJson(readAll(csv + QStringLiteral(".quality.json"))).object();
+        const QJsonObject report =
+            QJsonDocument::fromJson(test::readFile(csv + QStringLiteral(".quality.json"))).object();
         QCOMPARE(report.value(QLatin1String("version")).toInt(), 1);
     }
 

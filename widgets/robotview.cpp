@@ -2,6 +2,7 @@
 
 #include "base/units.h"
 #include "kinematics/bipedmodel.h"
+#include "plotstyle.h"
 
 #include <QHelpEvent>
 #include <QKeyEvent>
@@ -411,10 +412,8 @@ void RobotView::drawSwarm(QPainter& p) const
     if (!m_swarm || m_swarm->pointsX.cols() == 0 || !m_model || m_swarm->pointsX.rows() != m_model->pointNames().size())
         return;
     const auto lines = skeleton();
-    const QColor text = palette().color(QPalette::Text), base = palette().color(QPalette::Base);
-    const QColor ghost =
-        QColor::fromRgbF(0.13f * text.redF() + 0.87f * base.redF(), 0.13f * text.greenF() + 0.87f * base.greenF(),
-                         0.13f * text.blueF() + 0.87f * base.blueF());
+    // 13% of the text colour over the background, opaque.
+    const QColor ghost = plotstyle::mix(palette().color(QPalette::Text), palette().color(QPalette::Base), 0.87);
     // Every particle's segments in one opaque, 1 px drawLines() call: translucent ghosts made the raster engine blend
     // (and hand to its thread pool) span by span, 31 ms a frame for 200 particles against 5.7 ms now (BENCHMARKS.md).
     QVector<QLineF> segments;
