@@ -182,6 +182,8 @@ gs::PsoSettings gsSettings(const std::string& spec)
             s.stallTolerance = num();
         else if (k == "exclude_self")
             s.excludeSelf = num() != 0.0;
+        else if (k == "local_search")
+            s.localSearch = num();
         else
             usage(("unknown setting '" + k + "'").c_str());
     }

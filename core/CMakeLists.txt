@@ -20,6 +20,7 @@ qt_add_library(gaitswarm_core STATIC
     pso/stopreason.h pso/stopreason.cpp
     pso/psosettings.h pso/psosettings.cpp
     pso/psofields.h pso/psofields.cpp
+    pso/localsearch.h pso/localsearch.cpp
     pso/swarm.h pso/swarm.cpp
     pso/psopresets.h pso/psopresets.cpp
     ik/ikgoal.h ik/iksettings.h ik/iksettings.cpp ik/ikresult.h

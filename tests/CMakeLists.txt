@@ -26,6 +26,7 @@ endfunction()
 
 gaitswarm_test(tst_kinematics LABELS fast SOURCES support/analyticik.h)
 gaitswarm_test(tst_pso LABELS fast)
+gaitswarm_test(tst_localsearch LABELS fast)
 gaitswarm_test(tst_ik LABELS fast SOURCES support/analyticik.h support/twolinkchain.h)
 gaitswarm_test(tst_solverapi LABELS fast SOURCES support/analyticik.h support/twolinkchain.h)
 gaitswarm_test(tst_scale LABELS fast)

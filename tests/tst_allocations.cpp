@@ -6,6 +6,7 @@
 #include "io/projectfile.h"
 #include "io/robotfile.h"
 #include "kinematics/modelfactory.h"
+#include "pso/localsearch.h"
 #include "pso/psopresets.h"
 #include "pso/swarm.h"
 #include "sim/simulator.h"
@@ -108,6 +109,35 @@ private Q_SLOTS:
         const Refiner::Outcome o = refiner.refine(x, 40);
         QCOMPARE(g_allocations - before, 0LL);
         QVERIFY(o.residual < 1e-6);
+    }
+
+    void localSearchAllocatesNothing()
+    {
+        // The swarm's local search (PsoSettings::localSearch) on an IK problem: its gradient batches (2 x 6 columns)
+        // and line searches (12) land in the problem's prepared workspaces after a first run.
+        const auto model = makeModel(defaultRobot(), Side::Left);
+        IkProblem problem(model, 24);
+        IkGoal goal;
+        goal.points = {{QStringLiteral("swing_foot"), {0.03, 0.01}}};
+        QVERIFY(problem.setGoal(goal).isEmpty());
+        LocalSearch search(problem);
+        struct GoOn final : LocalSearch::Monitor {
+            bool improved(const Eigen::VectorXd&, double) override { return false; }
+            bool interrupted() override { return false; }
+        } monitor;
+        Eigen::VectorXd x = Eigen::VectorXd::Constant(6, 0.3), fx(1);
+        problem.evaluate(x, fx);
+        double f = fx[0];
+        search.run(x, f, 2000, monitor);  // warm-up
+        x = Eigen::VectorXd::Constant(6, -0.2);
+        problem.evaluate(x, fx);
+        f = fx[0];
+        const double start = f;
+        const long long before = g_allocations;
+        const LocalSearch::Outcome o = search.run(x, f, 2000, monitor);
+        QCOMPARE(g_allocations - before, 0LL);
+        QVERIFY(o.evaluations > 100);  // it did work
+        QVERIFY(f < 1e-3 * start);
     }
 
     void solveLoopAllocatesNothingPerIteration()

@@ -154,6 +154,16 @@ const Field<S> kFields[] = {
                      "runner-up instead of standing still."},
      [](const S& s) { return s.excludeSelf ? 1.0 : 0.0; },
      [](S& s, double v) { s.excludeSelf = v != 0.0; }},
+    {{.key = "local_search",
+      .min = 0,
+      .max = 0.9,
+      .description = "Share of the evaluation budget kept for a local search (quasi-Newton on central "
+                     "differences) from the swarm's best when the swarm stops unsatisfied; the swarm's iterations "
+                     "end that much earlier.",
+      .cli = "local-search",
+      .note = "0 turns it off"},
+     [](const S& s) { return s.localSearch; },
+     [](S& s, double v) { s.localSearch = v; }},
 };
 }  // namespace
 

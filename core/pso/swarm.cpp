@@ -46,6 +46,17 @@ Swarm::Swarm(Problem& problem, const PsoSettings& settings)
     m_best.resize(m_dim);
     m_archive.resize(m_dim);
     m_nbest.assign(size_t(m_n), 0);
+    m_scheduled = settings.maxIterations;
+    m_swarmCap = settings.maxEvaluations;
+    if (settings.localSearch > 0.0) {
+        m_budget = settings.maxEvaluations > 0 ? settings.maxEvaluations
+                                               : (long long)m_n * ((long long)settings.maxIterations + 1);
+        m_swarmCap =
+            std::max<long long>(m_n, m_budget - (long long)std::floor(settings.localSearch * double(m_budget)));
+        m_scheduled = int(std::clamp<long long>(m_swarmCap / m_n - 1, 1, std::max(1, settings.maxIterations)));
+        m_local = std::make_unique<LocalSearch>(problem);
+        m_localX.resize(m_dim);
+    }
 
     // Neighbourhoods as a flat index list (CSR): particle i's neighbours are m_nbIndex[offset[i], offset[i+1]).
     m_nbOffset.push_back(0);
@@ -199,7 +210,7 @@ void Swarm::step()
     const PsoSettings& s = m_settings;
     double w = s.w, scale = 1.0;
     if (s.inertia == InertiaMode::Linear) {
-        const double t = s.maxIterations > 0 ? std::min(1.0, double(m_iteration) / s.maxIterations) : 1.0;
+        const double t = m_scheduled > 0 ? std::min(1.0, double(m_iteration) / m_scheduled) : 1.0;
         w = s.wStart - (s.wStart - s.wEnd) * t;
     } else if (s.inertia == InertiaMode::Constriction) {
         w = 1.0;
@@ -291,6 +302,41 @@ void Swarm::offerBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness
     updateBests();
 }
 
+bool Swarm::localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started, bool& cancelled)
+{
+    struct Monitor final : LocalSearch::Monitor {
+        const Swarm& swarm;
+        const PsoControl& control;
+        std::chrono::steady_clock::time_point started;
+        bool cancelled = false;
+        Monitor(const Swarm& s, const PsoControl& c, std::chrono::steady_clock::time_point t0)
+            : swarm(s)
+            , control(c)
+            , started(t0)
+        {
+        }
+        double elapsedMs() const
+        {
+            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        }
+        bool improved(const Eigen::VectorXd& x, double f) override
+        {
+            return f <= swarm.m_settings.targetFitness || swarm.m_problem.satisfied(x, f);
+        }
+        bool interrupted() override
+        {
+            cancelled = control.stop.stop_requested();
+            return cancelled || (swarm.m_settings.timeBudgetMs > 0.0 && elapsedMs() >= swarm.m_settings.timeBudgetMs);
+        }
+    } monitor(*this, control, started);
+    m_localX = m_best;
+    double f = m_bestFit;
+    const LocalSearch::Outcome out = m_local->run(m_localX, f, m_budget - m_evaluations, monitor);
+    offerBest(m_localX, f, out.evaluations);
+    cancelled = monitor.cancelled;
+    return out.end == LocalSearch::End::GoalMet;
+}
+
 SwarmSnapshot Swarm::snapshot() const
 {
     SwarmSnapshot s;
@@ -349,8 +395,7 @@ PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::Ve
             break;
         }
         StopReason giveUp = StopReason::Converged;
-        if (m_iteration >= m_settings.maxIterations ||
-            (m_settings.maxEvaluations > 0 && m_evaluations + m_n > m_settings.maxEvaluations))
+        if (m_iteration >= m_settings.maxIterations || (m_swarmCap > 0 && m_evaluations + m_n > m_swarmCap))
             giveUp = StopReason::MaxIterations;
         else if (m_settings.stallIterations > 0 && m_iteration - m_lastGain >= m_settings.stallIterations) {
             if (m_restarts < m_settings.restarts) {
@@ -368,6 +413,17 @@ PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::Ve
             recallArchive();
         else if (m_settings.timeBudgetMs > 0.0 && elapsedMs() >= m_settings.timeBudgetMs)
             giveUp = StopReason::TimeBudget;
+        if (giveUp == StopReason::MaxIterations || giveUp == StopReason::Stalled) {
+            bool cancelled = false;
+            if (m_local && localSearch(control, t0, cancelled)) {
+                done = true;
+                break;
+            }
+            if (cancelled) {
+                reason = StopReason::Cancelled;
+                break;
+            }
+        }
         if (giveUp != StopReason::Converged) {
             reason = (hook && hook->beforeGivingUp(*this)) ? StopReason::Converged : giveUp;
             break;

@@ -8,6 +8,7 @@
 // Every buffer is allocated by the constructor; initialize(), step() and run() allocate nothing
 // (the optional history and snapshots allocate only when asked for).
 
+#include "pso/localsearch.h"
 #include "pso/problem.h"
 #include "pso/psosettings.h"
 #include "pso/rng.h"
@@ -15,7 +16,9 @@
 #include <Eigen/Core>
 #include <QString>
 
+#include <chrono>
 #include <functional>
+#include <memory>
 #include <stop_token>
 #include <vector>
 
@@ -125,8 +128,14 @@ public:
             m_stallRef = fitness;
     }
 
+    /// Iterations the inertia schedule spans: maxIterations, less the local search's share of the budget.
+    int scheduledIterations() const { return m_scheduled; }
+
 private:
     double uniform01() { return m_rng.uniform01(); }
+    /// The local search from the best (PsoSettings::localSearch) with what is left of the budget; true when it met
+    /// the goal. Sets `cancelled` when the control stopped it.
+    bool localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started, bool& cancelled);
     void updateBests();
     void recallArchive();
 
@@ -152,6 +161,12 @@ private:
     int m_restarts = 0;
     Eigen::VectorXd m_archive;
     double m_archiveFit = 0.0;
+    // Budget: the swarm's own evaluation cap (0: none) and the whole budget, the local search's share included.
+    long long m_swarmCap = 0;
+    long long m_budget = 0;
+    int m_scheduled = 0;
+    std::unique_ptr<LocalSearch> m_local;  ///< only with PsoSettings::localSearch
+    Eigen::VectorXd m_localX;
 };
 
 }  // namespace gs

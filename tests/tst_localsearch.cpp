@@ -1,0 +1,255 @@
+// The local search (core/pso/localsearch.h) against known minima: Rosenbrock's valley (minimum at all ones), a box
+// whose quadratic's minimum lies outside it (the answer is the clamped minimum, coordinate by coordinate), a
+// periodic coordinate whose minimum lies across the wrap; its budget, its ends; and the swarm's use of it.
+
+#include "pso/localsearch.h"
+#include "pso/psopresets.h"
+#include "pso/swarm.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stop_token>
+
+using namespace gs;
+
+namespace {
+
+/// f(x) in a box, every evaluated point checked against the box and counted.
+class Function final : public Problem {
+public:
+    Function(int dim, double lo, double hi, std::function<double(const Eigen::VectorXd&)> f)
+        : m_lb(Eigen::VectorXd::Constant(dim, lo))
+        , m_ub(Eigen::VectorXd::Constant(dim, hi))
+        , m_f(std::move(f))
+    {
+    }
+    int dimension() const override { return int(m_lb.size()); }
+    const Eigen::VectorXd& lowerBounds() const override { return m_lb; }
+    const Eigen::VectorXd& upperBounds() const override { return m_ub; }
+    bool periodic(int) const override { return isPeriodic; }
+    void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) override
+    {
+        for (Eigen::Index i = 0; i < x.cols(); ++i) {
+            const Eigen::VectorXd c = x.col(i);
+            if ((c.array() < m_lb.array()).any() || (c.array() > m_ub.array()).any())
+                ++violations;
+            f[i] = m_f(c);
+        }
+        evaluations += x.cols();
+        ++batches;
+        if (onBatch)
+            onBatch(int(x.cols()));
+    }
+    bool isPeriodic = false;
+    long long violations = 0, evaluations = 0, batches = 0;
+    std::function<void(int columns)> onBatch;
+
+private:
+    Eigen::VectorXd m_lb, m_ub;
+    std::function<double(const Eigen::VectorXd&)> m_f;
+};
+
+double rosenbrock(const Eigen::VectorXd& c)
+{
+    double s = 0;
+    for (Eigen::Index d = 0; d + 1 < c.size(); ++d)
+        s += 100.0 * std::pow(c[d + 1] - c[d] * c[d], 2) + std::pow(1.0 - c[d], 2);
+    return s;
+}
+
+/// Goes on until told; counts what it was told.
+struct Monitor final : LocalSearch::Monitor {
+    double goal = -std::numeric_limits<double>::infinity();
+    int interruptAfter = -1;  ///< batches before interrupting (-1: never)
+    int asked = 0, improvements = 0;
+    double last = std::numeric_limits<double>::infinity();
+    bool monotone = true;
+    bool improved(const Eigen::VectorXd&, double f) override
+    {
+        ++improvements;
+        monotone = monotone && f < last;
+        last = f;
+        return f <= goal;
+    }
+    bool interrupted() override { return interruptAfter >= 0 && asked++ >= interruptAfter; }
+};
+
+}  // namespace
+
+class TestLocalSearch : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void findsRosenbrocksMinimum_data()
+    {
+        QTest::addColumn<int>("dim");
+        QTest::addColumn<int>("budget");
+        QTest::addRow("2-D") << 2 << 5000;
+        QTest::addRow("10-D") << 10 << 20000;
+        QTest::addRow("30-D") << 30 << 40000;
+    }
+    void findsRosenbrocksMinimum()
+    {
+        QFETCH(int, dim);
+        QFETCH(int, budget);
+        Function p(dim, -5, 10, rosenbrock);
+        LocalSearch ls(p);
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(dim);  // the far end of the curved valley from (1, ..., 1)
+        double f = rosenbrock(x);
+        Monitor m;
+        const LocalSearch::Outcome out = ls.run(x, f, budget, m);
+        QVERIFY2((x.array() - 1.0).abs().maxCoeff() < 1e-5, qPrintable(QString::number(f)));
+        QCOMPARE(f, rosenbrock(x));  // the fitness handed back is the point's
+        QVERIFY(f < 1e-10);
+        QCOMPARE(out.evaluations, p.evaluations);
+        QVERIFY(out.evaluations <= budget);
+        QCOMPARE(p.violations, 0LL);
+        QVERIFY(m.monotone);
+    }
+
+    void boundsHoldTheClampedMinimum()
+    {
+        // sum a_d (x_d - c_d)^2 with curvatures over four decades; c_0 and c_3 lie outside [-1, 1].
+        const Eigen::Vector4d a(1.0, 10.0, 100.0, 1e4), c(3.0, 0.25, -0.5, -2.0);
+        Function p(4, -1, 1, [&](const Eigen::VectorXd& x) { return (a.array() * (x - c).array().square()).sum(); });
+        LocalSearch ls(p);
+        Eigen::VectorXd x = Eigen::Vector4d(-0.9, 0.9, 0.9, 0.9);
+        double f = 0;
+        Eigen::VectorXd fx(1);
+        p.evaluate(x, fx);
+        f = fx[0];
+        Monitor m;
+        ls.run(x, f, 5000, m);
+        const Eigen::Vector4d expected(1.0, 0.25, -0.5, -1.0);  // c clamped into the box
+        QVERIFY2((x - expected).cwiseAbs().maxCoeff() < 1e-6, qPrintable(QString::number(f)));
+        QCOMPARE(p.violations, 0LL);
+    }
+
+    void aPeriodicCoordinateGoesRound()
+    {
+        // 1 - cos(x - 3.1) on one turn [-pi, pi): from -3.1 the way down crosses the wrap to 3.1.
+        Function p(1, -M_PI, M_PI, [](const Eigen::VectorXd& x) { return 1.0 - std::cos(x[0] - 3.1); });
+        p.isPeriodic = true;
+        LocalSearch ls(p);
+        Eigen::VectorXd x = Eigen::VectorXd::Constant(1, -3.1);
+        double f = 1.0 - std::cos(-6.2);
+        Monitor m;
+        ls.run(x, f, 2000, m);
+        QVERIFY2(std::abs(x[0] - 3.1) < 1e-6, qPrintable(QString::number(x[0])));
+        QCOMPARE(p.violations, 0LL);
+    }
+
+    void endsAndBudget()
+    {
+        Function p(10, -5, 10, rosenbrock);
+        LocalSearch ls(p);
+        const Eigen::VectorXd start = Eigen::VectorXd::Zero(10);
+        {  // the budget: never passed, and the point only ever improves
+            Eigen::VectorXd x = start;
+            double f = rosenbrock(x);
+            Monitor m;
+            const auto out = ls.run(x, f, 100, m);
+            QCOMPARE(out.end, LocalSearch::End::Budget);
+            QVERIFY(out.evaluations <= 100);
+            QVERIFY(f < rosenbrock(start));
+            QCOMPARE(f, rosenbrock(x));
+        }
+        {  // a budget below one gradient spends nothing
+            Eigen::VectorXd x = start;
+            double f = rosenbrock(x);
+            Monitor m;
+            const auto out = ls.run(x, f, ls.gradientCost() - 1, m);
+            QCOMPARE(out.end, LocalSearch::End::Budget);
+            QCOMPARE(out.evaluations, 0LL);
+            QCOMPARE(x, start);
+        }
+        {  // the goal: the monitor's word ends it at once
+            Eigen::VectorXd x = start;
+            double f = rosenbrock(x);
+            Monitor m;
+            m.goal = 1.0;
+            const auto out = ls.run(x, f, 100000, m);
+            QCOMPARE(out.end, LocalSearch::End::GoalMet);
+            QVERIFY(f <= 1.0);
+            QVERIFY(f > 1e-6);  // it stopped there, not at the minimum
+        }
+        {  // interrupted before its third batch
+            Eigen::VectorXd x = start;
+            double f = rosenbrock(x);
+            Monitor m;
+            m.interruptAfter = 2;
+            const long long before = p.batches;
+            const auto out = ls.run(x, f, 100000, m);
+            QCOMPARE(out.end, LocalSearch::End::Interrupted);
+            QCOMPARE(p.batches - before, 2LL);
+        }
+        {  // flat: one gradient and one line search find nothing, and it says so
+            Function flat(3, -1, 1, [](const Eigen::VectorXd&) { return 2.0; });
+            LocalSearch lf(flat);
+            Eigen::VectorXd x = Eigen::VectorXd::Zero(3);
+            double f = 2.0;
+            Monitor m;
+            const auto out = lf.run(x, f, 100000, m);
+            QCOMPARE(out.end, LocalSearch::End::Stationary);
+            QCOMPARE(out.evaluations, (long long)lf.gradientCost());  // a zero gradient: no step to try
+            QCOMPARE(m.improvements, 0);
+        }
+    }
+
+    void theSwarmPolishesItsBest()
+    {
+        // 10-D Rosenbrock: 'general' alone ends in the valley; with 10% of the same budget kept for the local
+        // search it ends at the minimum, within the budget, and its inertia schedule ends 10% earlier.
+        Function p(10, -5, 10, rosenbrock);
+        PsoSettings s = *psoPreset(QStringLiteral("general"));
+        s.particles = 20;
+        s.maxIterations = 1000;
+        s.targetFitness = -std::numeric_limits<double>::infinity();
+        s.localSearch = 0.0;
+        const PsoResult plain = Swarm(p, s).run();
+        s.localSearch = 0.1;
+        Swarm polished(p, s);
+        QCOMPARE(polished.scheduledIterations(), (20 * 1001 - 2002) / 20 - 1);
+        const long long before = p.evaluations;
+        const PsoResult r = polished.run();
+        QCOMPARE(r.reason, StopReason::MaxIterations);
+        QVERIFY(r.evaluations <= 20 * 1001);
+        QCOMPARE(r.evaluations, p.evaluations - before);
+        QVERIFY(r.iterations <= polished.scheduledIterations());
+        QVERIFY2(r.bestFitness < 1e-8, qPrintable(QString::number(r.bestFitness)));
+        QVERIFY2(plain.bestFitness > 1e-3, qPrintable(QString::number(plain.bestFitness)));
+        QCOMPARE(r.bestFitness, rosenbrock(r.best));
+        QCOMPARE(p.violations, 0LL);
+
+        // A goal met inside the local search: converged.
+        s.targetFitness = 1e-6;
+        const PsoResult goal = Swarm(p, s).run();
+        QCOMPARE(goal.reason, StopReason::Converged);
+        QVERIFY(goal.bestFitness <= 1e-6);
+        QVERIFY(goal.evaluations < r.evaluations);
+
+        // Cancelled inside the local search (the first gradient's batch has 2 x 10 columns): cancelled, with the best.
+        std::stop_source stop;
+        s.targetFitness = -std::numeric_limits<double>::infinity();
+        s.particles = 24;  // so that only the local search's gradient has 20 columns
+        p.onBatch = [&](int columns) {
+            if (columns == 20)
+                stop.request_stop();
+        };
+        PsoControl control;
+        control.stop = stop.get_token();
+        const PsoResult cancelled = Swarm(p, s).run(control);
+        p.onBatch = nullptr;
+        QCOMPARE(cancelled.reason, StopReason::Cancelled);
+        QVERIFY(stop.stop_requested());
+
+        PsoSettings bad = s;
+        bad.localSearch = 0.95;
+        QVERIFY(formatErrors(bad.validate()).contains(QLatin1String("pso.local_search")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestLocalSearch)
+#include "tst_localsearch.moc"
