@@ -5,21 +5,25 @@ namespace gs {
 namespace {
 
 /// The recommended general-purpose swarm, chosen on standard functions against pagmo2 (BENCHMARKS.md, bench_pso):
-/// a linearly falling inertia explores first and converges last; a ring of 5 without the particle itself keeps the
-/// swarm from collapsing early (Ackley, Griewank, Rastrigin); reflecting walls keep particles from piling up on a
-/// bound with zero velocity (Rosenbrock, Schwefel); c1 > c2 leans on each particle's own memory.
+/// the swarm explores, a local search finishes. The inertia falls from 0.8 only to 0.6, so the swarm keeps
+/// exploring to the end (Griewank, Rastrigin) instead of converging for precision; a ring of one neighbour on each
+/// side without the particle itself spreads news slowly and keeps it from collapsing early; reflecting walls keep
+/// particles from piling up on a bound with zero velocity (Rosenbrock, Schwefel); c1 > c2 leans on each particle's
+/// own memory; and the last 10% of the budget goes to the quasi-Newton local search from the best (the precision,
+/// and Rosenbrock's narrow valley, which a swarm crawls along for thousands of iterations).
 PsoSettings general()
 {
     PsoSettings s;
     s.inertia = InertiaMode::Linear;
     s.wStart = 0.8;
-    s.wEnd = 0.4;
+    s.wEnd = 0.6;
     s.c1 = 1.8;
     s.c2 = 1.4;
     s.topology = Topology::Ring;
-    s.ringNeighbours = 2;
+    s.ringNeighbours = 1;
     s.excludeSelf = true;
     s.bounds = BoundHandling::Reflect;
+    s.localSearch = 0.1;
     return s;
 }
 
@@ -57,8 +61,8 @@ struct Entry {
 };
 const Entry kPresets[] = {
     {"general",
-     "recommended for any problem: inertia 0.8 -> 0.4, c1 1.8, c2 1.4, ring of 2 on each side without itself, "
-     "reflecting walls",
+     "recommended for any problem: inertia 0.8 -> 0.6, c1 1.8, c2 1.4, ring of 1 on each side without itself, "
+     "reflecting walls, the last 10% of the budget a local search from the best",
      &general},
     {"paper", "the paper's swarm: inertia 0.9 -> 0.4 over the iterations, c1 = c2 = 2, global best", &paper},
     {"gaitswarm",
