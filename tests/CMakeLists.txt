@@ -74,6 +74,10 @@ gaitswarm_test(tst_plots LABELS gui SOURCES support/plotsupport.h LIBS gaitswarm
 add_test(NAME tst_plots_dpr2 COMMAND tst_plots)
 set_tests_properties(tst_plots_dpr2 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2" LABELS gui
                      TIMEOUT 600)
+gaitswarm_test(tst_torqueplot LABELS gui SOURCES support/plotsupport.h LIBS gaitswarm_widgets)
+add_test(NAME tst_torqueplot_dpr2 COMMAND tst_torqueplot)
+set_tests_properties(tst_torqueplot_dpr2 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2" LABELS
+                     gui)
 
 # Suites that measure real time on serial links (periods, latencies) run alone, never beside another suite.
 set_tests_properties(tst_streamer tst_cli tst_linkpanel PROPERTIES RUN_SERIAL TRUE)

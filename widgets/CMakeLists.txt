@@ -19,6 +19,7 @@ qt_add_library(gaitswarm_widgets STATIC
     robotlinkpanel.h robotlinkpanel.cpp
     keyframepanel.h keyframepanel.cpp
     torqueplot.h torqueplot.cpp
+    plotrefresh.h plotrefresh.cpp
     qcustomplotinclude.h
     plotstyle.h plotstyle.cpp
     convergenceplot.h convergenceplot.cpp

@@ -1,5 +1,6 @@
 #include "convergenceplot.h"
 
+#include "plotrefresh.h"
 #include "plotstyle.h"
 #include "pso/stopreason.h"
 
@@ -14,7 +15,6 @@
 namespace gs {
 
 namespace {
-constexpr int kFrameMs = 16;  // at most one replot per screen frame (60 Hz)
 
 QString fitnessText(double f)
 {
@@ -28,6 +28,7 @@ ConvergencePlot::ConvergencePlot(QWidget* parent)
     : QWidget(parent)
     , m_plot(new QCustomPlot(this))
 {
+    m_refresh = new PlotRefresh(this, m_plot, [this] { applyColours(); });  // before anything asks to replot
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_plot);
@@ -93,10 +94,6 @@ ConvergencePlot::ConvergencePlot(QWidget* parent)
     m_summary->setTextFlags(Qt::AlignRight | Qt::AlignVCenter);
     m_summary->setMargins(QMargins(6, 2, 8, 2));
     m_legendRow->addElement(0, 1, m_summary);
-
-    m_replotTimer.setSingleShot(true);
-    m_replotTimer.setInterval(kFrameMs);
-    connect(&m_replotTimer, &QTimer::timeout, this, [this] { m_plot->replot(QCustomPlot::rpQueuedReplot); });
 
     applyColours();
     clear();
@@ -297,28 +294,6 @@ void ConvergencePlot::resizeEvent(QResizeEvent* event)
     arrangeHeader();
 }
 
-void ConvergencePlot::scheduleReplot()
-{
-    if (!m_replotTimer.isActive())
-        m_replotTimer.start();
-}
-
-void ConvergencePlot::changeEvent(QEvent* event)
-{
-    QWidget::changeEvent(event);
-    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::StyleChange) {
-        applyColours();
-        scheduleReplot();
-    }
-}
-
-void ConvergencePlot::showEvent(QShowEvent* event)
-{
-    QWidget::showEvent(event);
-    // The screen (and its device pixel ratio) is known once shown: render the buffer at that resolution.
-    if (!qFuzzyCompare(m_plot->bufferDevicePixelRatio(), devicePixelRatioF()))
-        m_plot->setBufferDevicePixelRatio(devicePixelRatioF());
-    scheduleReplot();
-}
+void ConvergencePlot::scheduleReplot() { m_refresh->schedule(); }
 
 }  // namespace gs

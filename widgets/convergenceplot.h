@@ -10,7 +10,6 @@
 #include "ik/ikresult.h"
 #include "pso/swarm.h"
 
-#include <QTimer>
 #include <QVector>
 #include <QWidget>
 
@@ -22,6 +21,8 @@ class QCPTextElement;
 class QCPItemStraightLine;
 
 namespace gs {
+
+class PlotRefresh;
 
 class ConvergencePlot : public QWidget {
     Q_OBJECT
@@ -57,8 +58,6 @@ public:
     QString summary() const;  ///< the text above the plot: iterations, restarts, best fitness, status
 
 protected:
-    void changeEvent(QEvent* event) override;
-    void showEvent(QShowEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
 
 private:
@@ -78,7 +77,7 @@ private:
     QCPTextElement* m_summary = nullptr;
     QCPLayoutGrid* m_header = nullptr;     ///< above the plot: the legend row, and the summary when it does not fit
     QCPLayoutGrid* m_legendRow = nullptr;  ///< the legend, and the summary beside it when it fits
-    QTimer m_replotTimer;
+    PlotRefresh* m_refresh = nullptr;      ///< throttled replots, palette changes, the device pixel ratio
 
     QVector<int> m_restarts;
     // Live restarts as (previous snapshot's iteration, this snapshot's iteration, how many): the restart happened

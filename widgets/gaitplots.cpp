@@ -1,6 +1,7 @@
 #include "gaitplots.h"
 
 #include "gaitcurves.h"
+#include "plotrefresh.h"
 #include "plotstyle.h"
 
 #include "qcustomplotinclude.h"
@@ -21,7 +22,6 @@ namespace {
 using Panel = GaitPlots::Panel;
 using Series = GaitPlots::Series;
 
-constexpr int kFrameMs = 16;     // at most one replot per screen frame (60 Hz)
 constexpr int kClickSlopPx = 4;  // a press and release closer than this is a click, not a drag
 
 struct PanelInfo {
@@ -91,6 +91,7 @@ GaitPlots::GaitPlots(QWidget* parent)
     , m_plot(new QCustomPlot)
     , m_emptyLabel(new QLabel)
 {
+    m_refresh = new PlotRefresh(this, m_plot, [this] { applyColours(); });  // before anything asks to replot
     m_visible.fill(true);
     auto* plotPage = new QWidget;
     auto* pageLayout = new QVBoxLayout(plotPage);
@@ -129,9 +130,6 @@ GaitPlots::GaitPlots(QWidget* parent)
     // the same).
     m_plot->setPlottingHint(QCP::phFastPolylines, true);
     buildPanels();
-    m_replotTimer.setSingleShot(true);
-    m_replotTimer.setInterval(kFrameMs);
-    connect(&m_replotTimer, &QTimer::timeout, this, [this] { m_plot->replot(QCustomPlot::rpQueuedReplot); });
 
     // Clicks: QCustomPlot's own hit test gives a click within ~8 px of an axis to the axis, not to the data, so
     // the frame is found from the pointer's x alone, anywhere over a panel or its axes.
@@ -573,28 +571,6 @@ void GaitPlots::resizeEvent(QResizeEvent* event)
     fitLegend();
 }
 
-void GaitPlots::scheduleReplot()
-{
-    if (!m_replotTimer.isActive())
-        m_replotTimer.start();
-}
-
-void GaitPlots::changeEvent(QEvent* event)
-{
-    QWidget::changeEvent(event);
-    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::StyleChange) {
-        applyColours();
-        scheduleReplot();
-    }
-}
-
-void GaitPlots::showEvent(QShowEvent* event)
-{
-    QWidget::showEvent(event);
-    // The screen (and its device pixel ratio) is known once shown: render the buffer at that resolution.
-    if (!qFuzzyCompare(m_plot->bufferDevicePixelRatio(), devicePixelRatioF()))
-        m_plot->setBufferDevicePixelRatio(devicePixelRatioF());
-    scheduleReplot();
-}
+void GaitPlots::scheduleReplot() { m_refresh->schedule(); }
 
 }  // namespace gs

@@ -12,7 +12,6 @@
 #include "gait/gaitgenerator.h"
 #include "gaitcurves.h"
 
-#include <QTimer>
 #include <QWidget>
 
 #include <array>
@@ -30,6 +29,8 @@ class QStackedLayout;
 class QToolButton;
 
 namespace gs {
+
+class PlotRefresh;
 
 class GaitPlots : public QWidget {
     Q_OBJECT
@@ -84,8 +85,6 @@ Q_SIGNALS:
     void frameClicked(int frame);
 
 protected:
-    void changeEvent(QEvent* event) override;
-    void showEvent(QShowEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
 
 private:
@@ -111,7 +110,7 @@ private:
     std::vector<QCPGraph*> m_legendProxies;
     QCPLegend* m_legend = nullptr;
     std::array<bool, kPanelCount> m_visible{};
-    QTimer m_replotTimer;
+    PlotRefresh* m_refresh = nullptr;  ///< throttled replots, palette changes, the device pixel ratio
 
     std::vector<double> m_times;  ///< s, the frames' times
     std::vector<int> m_problems;

@@ -1,5 +1,5 @@
 #pragma once
-// Colours and palette handling shared by the designer's plots (ConvergencePlot, GaitPlots).
+// Colours and palette handling shared by the designer's plots (ConvergencePlot, GaitPlots, TorquePlot).
 //
 // Axes, grids, tick labels and the plot background come from the widget's palette (Base and Text), so a plot is
 // readable in light and dark themes alike. Series colours are fixed mid-luminance hues that read on white and on

@@ -1,5 +1,6 @@
 #include "torqueplot.h"
 
+#include "plotrefresh.h"
 #include "plotstyle.h"
 #include "qcustomplotinclude.h"
 
@@ -32,12 +33,18 @@ TorquePlot::TorquePlot(QWidget* parent)
     m_plot->legend->setFont(font());
     m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     m_cursor = new QCPItemStraightLine(m_plot);
-    m_cursor->setPen(QPen(plotstyle::foreground(palette()), 1));
+    new PlotRefresh(this, m_plot, [this] { applyColours(); });
+    applyColours();
+    setSimulation(std::nullopt);
+}
+
+void TorquePlot::applyColours()
+{
     plotstyle::applyPalette(*m_plot, palette());
+    m_cursor->setPen(QPen(plotstyle::foreground(palette()), 1));
     QColor legendBack = plotstyle::background(palette());
     legendBack.setAlpha(190);  // the curves show through it
     m_plot->legend->setBrush(legendBack);
-    setSimulation(std::nullopt);
 }
 
 void TorquePlot::setSimulation(const std::optional<SimResult>& result)

@@ -1,6 +1,7 @@
 #pragma once
 // The physics check's servo torques: each joint's torque over the walk against its stall torque (the dashed lines
 // at plus and minus the stall torque of the weakest servo shown), on QCustomPlot. A cursor follows the timeline.
+// Axes, cursor and legend follow the palette (a theme switch at run time too); the buffer, the screen's pixel ratio.
 
 #include "sim/simulator.h"
 
@@ -20,6 +21,8 @@ public:
     QCustomPlot* customPlot() const { return m_plot; }
 
 private:
+    void applyColours();
+
     QCustomPlot* m_plot;
     QCPItemStraightLine* m_cursor = nullptr;
 };
