@@ -148,20 +148,28 @@ private Q_SLOTS:
         const auto model = makeModel(defaultRobot(), Side::Left);
         IkGoal goal;
         goal.points = {{QStringLiteral("com"), {0.0, 0.3}}, {QStringLiteral("swing_foot"), {0.05, 0.02}}};
-        IkSettings s;
-        s.pso.stallIterations = 0;
-        long long counts[2] = {0, 0};
-        for (int k = 0; k < 2; ++k) {
-            s.pso.maxIterations = k == 0 ? 20 : 400;
-            IkSolver solver(model, s);
-            QCOMPARE(solver.solve(goal).iterations, s.pso.maxIterations);  // warm-up: the lazily made buffers
-            const long long before = g_allocations;
-            const IkResult r = solver.solve(goal);
-            counts[k] = g_allocations - before;
-            QCOMPARE(r.iterations, s.pso.maxIterations);
-            QVERIFY(r.refinements >= 2);
+        // The same with the swarm's local search at the end (pso.local_search), from every particle's best.
+        for (const double share : {0.0, 0.1}) {
+            IkSettings s;
+            s.pso.stallIterations = 0;
+            s.pso.localSearch = share;
+            long long counts[2] = {0, 0};
+            for (int k = 0; k < 2; ++k) {
+                s.pso.maxIterations = k == 0 ? 20 : 400;
+                IkSolver solver(model, s);
+                const int iterations = solver.solve(goal).iterations;  // warm-up: the lazily made buffers
+                if (share == 0.0)
+                    QCOMPARE(iterations, s.pso.maxIterations);
+                else  // the budget less the local search's share (and the refinements' evaluations)
+                    QVERIFY(iterations >= s.pso.maxIterations / 2 && iterations < s.pso.maxIterations);
+                const long long before = g_allocations;
+                const IkResult r = solver.solve(goal);
+                counts[k] = g_allocations - before;
+                QCOMPARE(r.iterations, iterations);
+                QVERIFY(r.refinements >= 2);
+            }
+            QCOMPARE(counts[1], counts[0]);
         }
-        QCOMPARE(counts[1], counts[0]);
     }
 
     /// The physics check's step loop: once the feet have touched down (the engine pools its contacts), a walk's

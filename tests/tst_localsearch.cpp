@@ -7,6 +7,7 @@
 #include "pso/swarm.h"
 
 #include <QTest>
+#include <QThread>
 
 #include <cmath>
 #include <functional>
@@ -223,12 +224,23 @@ private Q_SLOTS:
         QCOMPARE(r.bestFitness, rosenbrock(r.best));
         QCOMPARE(p.violations, 0LL);
 
-        // A goal met inside the local search: converged.
+        // A goal met inside the local search (after the swarm's last iteration): converged, and the history's
+        // last entry and the last snapshot show it.
         s.targetFitness = 1e-6;
-        const PsoResult goal = Swarm(p, s).run();
+        PsoControl watch;
+        watch.recordHistory = true;
+        double lastSnapshot = 0.0;
+        watch.onSnapshot = [&](const SwarmSnapshot& snap) { lastSnapshot = snap.bestFitness; };
+        Swarm goalSwarm(p, s);
+        const PsoResult goal = goalSwarm.run(watch);
         QCOMPARE(goal.reason, StopReason::Converged);
+        QCOMPARE(goal.iterations, goalSwarm.scheduledIterations());
         QVERIFY(goal.bestFitness <= 1e-6);
         QVERIFY(goal.evaluations < r.evaluations);
+        QCOMPARE(goal.history.size(), size_t(goal.iterations) + 2);  // the initial swarm, each iteration, the search
+        QCOMPARE(goal.history.back(), goal.bestFitness);
+        QVERIFY(goal.history[goal.history.size() - 2] > 1e-6);  // the swarm alone had not met it
+        QCOMPARE(lastSnapshot, goal.bestFitness);
 
         // Cancelled inside the local search (the first gradient's batch has 2 x 10 columns): cancelled, with the best.
         std::stop_source stop;
@@ -240,14 +252,79 @@ private Q_SLOTS:
         };
         PsoControl control;
         control.stop = stop.get_token();
+        control.recordHistory = true;
         const PsoResult cancelled = Swarm(p, s).run(control);
         p.onBatch = nullptr;
         QCOMPARE(cancelled.reason, StopReason::Cancelled);
         QVERIFY(stop.stop_requested());
+        QCOMPARE(cancelled.bestFitness, rosenbrock(cancelled.best));  // the best, and what it scores
+        QVERIFY(cancelled.bestFitness <= cancelled.history[cancelled.history.size() - 2]);
 
-        PsoSettings bad = s;
+        // Both budgets set: the tighter one holds, the local search's share included.
+        PsoSettings both = s;
+        both.particles = 10;
+        both.maxIterations = 50;
+        both.maxEvaluations = 100000;
+        Swarm bothSwarm(p, both);
+        QCOMPARE(bothSwarm.scheduledIterations(), (510 - 51) / 10 - 1);
+        QVERIFY(bothSwarm.run().evaluations <= 510);
+        both.maxEvaluations = 300;
+        QVERIFY(Swarm(p, both).run().evaluations <= 300);
+
+        // Out of time inside the local search: the time budget is the reason, as for the swarm.
+        PsoSettings slow = s;
+        slow.maxIterations = 20;
+        slow.localSearch = 0.9;  // about 450 evaluations: 14 batches or more, 70 ms or more
+        slow.timeBudgetMs = 60;
+        p.onBatch = [&](int columns) {
+            if (columns != slow.particles)  // the local search's batches
+                QThread::msleep(5);
+        };
+        const PsoResult timed = Swarm(p, slow).run();
+        p.onBatch = nullptr;
+        QCOMPARE(timed.reason, StopReason::TimeBudget);
+        QVERIFY(timed.iterations < 20);
+        QVERIFY(timed.evaluations < 24LL * 21);
+
+        PsoSettings bad = s;  // a share of 0.95 would leave the swarm nothing
         bad.localSearch = 0.95;
         QVERIFY(formatErrors(bad.validate()).contains(QLatin1String("pso.local_search")));
+    }
+
+    void otherParticlesBestsWhenTheFirstEndsInALocalMinimum()
+    {
+        // A tilted double well, (x^2 - 1)^2 + 0.3 x on [-2, 2]: the global minimum at -1.035579 (-0.3054), a
+        // local one at 0.960150 (0.2941). A swarm that never moves (w = c1 = c2 = 0) keeps its initial points;
+        // with a seed whose best initial point lies in the right-hand (local) well and another in the left-hand
+        // one, the search from the best ends in the local minimum, and the next start finds the global one.
+        const auto well = [](const Eigen::VectorXd& x) { return std::pow(x[0] * x[0] - 1.0, 2) + 0.3 * x[0]; };
+        Function p(1, -2, 2, well);
+        PsoSettings s;
+        s.particles = 4;
+        s.maxIterations = 400;
+        s.inertia = InertiaMode::Constant;
+        s.w = s.c1 = s.c2 = 0.0;
+        s.targetFitness = -std::numeric_limits<double>::infinity();
+        s.localSearch = 0.8;  // room for a search from each of the four
+        int chosen = 0;
+        for (int seed = 1; seed <= 200 && chosen == 0; ++seed) {
+            s.seed = std::uint64_t(seed);
+            Swarm probe(p, s);
+            probe.initialize();
+            int best = 0;
+            probe.personalBestFitness().minCoeff(&best);
+            const Eigen::RowVectorXd x = probe.positions().row(0);
+            if (x[best] > 0.2 && (x.array() < -0.2).any())
+                chosen = seed;
+        }
+        QVERIFY(chosen > 0);
+        s.seed = std::uint64_t(chosen);
+        PsoControl control;
+        control.recordHistory = true;
+        const PsoResult r = Swarm(p, s).run(control);
+        QVERIFY2(std::abs(r.best[0] + 1.035579) < 1e-5, qPrintable(QString::number(r.best[0])));
+        QVERIFY(r.history[r.history.size() - 2] > 0.0);  // the swarm's own best was in the local well
+        QVERIFY(r.evaluations <= 4 * 401);
     }
 };
 

@@ -113,8 +113,8 @@ LocalSearch::Outcome LocalSearch::run(Eigen::VectorXd& x, double& f, long long b
     // After a reset the inverse Hessian is a multiple of I. Its scale makes the first step the distance to the
     // minimum of a quadratic whose minimum is 0 (2 f / |g| along -g), at most a share of the box's diagonal.
     const auto firstScale = [&] {
-        const double gn = m_g.norm();
-        if (!(gn > 0.0))
+        const double gn = m_g.stableNorm();  // no overflow for a gradient above 1e154
+        if (!(gn > 0.0 && std::isfinite(gn)))
             return 0.0;
         double len = kFirstStep * m_range.norm();
         if (f > 0.0)

@@ -158,8 +158,8 @@ const Field<S> kFields[] = {
       .min = 0,
       .max = 0.9,
       .description = "Share of the evaluation budget kept for a local search (quasi-Newton on central "
-                     "differences) from the swarm's best when the swarm stops unsatisfied; the swarm's iterations "
-                     "end that much earlier.",
+                     "differences) from the swarm's best, then from the other particles' bests, when the swarm "
+                     "stops unsatisfied; the swarm's iterations end that much earlier.",
       .cli = "local-search",
       .note = "0 turns it off"},
      [](const S& s) { return s.localSearch; },

@@ -66,9 +66,10 @@ struct PsoSettings {
     /// pulled only toward its own best, so its velocity dies away and it stops exploring; with true it is still
     /// pulled toward the runner-up. Needs at least 2 particles.
     bool excludeSelf = false;
-    /// Share of the evaluation budget (maxEvaluations, or particles x (maxIterations + 1) without one) kept for a
-    /// local search from the swarm's best when the swarm stops unsatisfied (core/pso/localsearch.h): the swarm's
-    /// iterations, and a linear inertia's schedule, end that much earlier. 0: none (the paper's swarm).
+    /// Share of the evaluation budget (particles x (maxIterations + 1), or maxEvaluations when that is smaller)
+    /// kept for a local search from the swarm's best when the swarm stops unsatisfied (core/pso/localsearch.h): the
+    /// swarm's iterations, and a linear inertia's schedule, end that much earlier. When the search ends in a local
+    /// minimum with budget left, it goes on from the other particles' bests, best first. 0: none (the paper's swarm).
     double localSearch = 0.0;
 
     /// Clerc's constriction as published: chi = 0.7298, c1 = c2 = 2.05.

@@ -49,13 +49,17 @@ Swarm::Swarm(Problem& problem, const PsoSettings& settings)
     m_scheduled = settings.maxIterations;
     m_swarmCap = settings.maxEvaluations;
     if (settings.localSearch > 0.0) {
-        m_budget = settings.maxEvaluations > 0 ? settings.maxEvaluations
-                                               : (long long)m_n * ((long long)settings.maxIterations + 1);
+        // The budget is the tighter of the two: the evaluation budget, and a swarm's worth an iteration.
+        m_budget = (long long)m_n * ((long long)settings.maxIterations + 1);
+        if (settings.maxEvaluations > 0)
+            m_budget = std::min(m_budget, settings.maxEvaluations);
         m_swarmCap =
             std::max<long long>(m_n, m_budget - (long long)std::floor(settings.localSearch * double(m_budget)));
         m_scheduled = int(std::clamp<long long>(m_swarmCap / m_n - 1, 1, std::max(1, settings.maxIterations)));
         m_local = std::make_unique<LocalSearch>(problem);
         m_localX.resize(m_dim);
+        m_localStart.resize(m_dim);
+        m_order.resize(size_t(m_n));
     }
 
     // Neighbourhoods as a flat index list (CSR): particle i's neighbours are m_nbIndex[offset[i], offset[i+1]).
@@ -302,13 +306,13 @@ void Swarm::offerBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness
     updateBests();
 }
 
-bool Swarm::localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started, bool& cancelled)
+Swarm::LocalEnd Swarm::localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started)
 {
     struct Monitor final : LocalSearch::Monitor {
         const Swarm& swarm;
         const PsoControl& control;
         std::chrono::steady_clock::time_point started;
-        bool cancelled = false;
+        bool cancelled = false, timedOut = false;
         Monitor(const Swarm& s, const PsoControl& c, std::chrono::steady_clock::time_point t0)
             : swarm(s)
             , control(c)
@@ -326,15 +330,39 @@ bool Swarm::localSearch(const PsoControl& control, std::chrono::steady_clock::ti
         bool interrupted() override
         {
             cancelled = control.stop.stop_requested();
-            return cancelled || (swarm.m_settings.timeBudgetMs > 0.0 && elapsedMs() >= swarm.m_settings.timeBudgetMs);
+            timedOut =
+                !cancelled && swarm.m_settings.timeBudgetMs > 0.0 && elapsedMs() >= swarm.m_settings.timeBudgetMs;
+            return cancelled || timedOut;
         }
     } monitor(*this, control, started);
-    m_localX = m_best;
-    double f = m_bestFit;
-    const LocalSearch::Outcome out = m_local->run(m_localX, f, m_budget - m_evaluations, monitor);
-    offerBest(m_localX, f, out.evaluations);
-    cancelled = monitor.cancelled;
-    return out.end == LocalSearch::End::GoalMet;
+    // From the best first. When that ends in a local minimum with budget left, from the other particles' bests,
+    // best first: a ring's particles remember other basins than the leader's (on Griewank, one without the
+    // leader's coordinate one basin off). A start is skipped when its particle's best is the swarm's best.
+    for (int i = 0; i < m_n; ++i)
+        m_order[size_t(i)] = i;
+    std::sort(m_order.begin(), m_order.end(), [this](int a, int b) { return m_pbestFit[a] < m_pbestFit[b]; });
+    const Eigen::VectorXd* start = &m_best;
+    double startFit = m_bestFit;
+    for (size_t k = 0;;) {
+        m_localX = *start;
+        double f = startFit;
+        const LocalSearch::Outcome out = m_local->run(m_localX, f, m_budget - m_evaluations, monitor);
+        offerBest(m_localX, f, out.evaluations);
+        if (out.end == LocalSearch::End::GoalMet)
+            return LocalEnd::GoalMet;
+        if (out.end == LocalSearch::End::Interrupted)
+            return monitor.cancelled ? LocalEnd::Cancelled : LocalEnd::TimedOut;
+        if (out.end == LocalSearch::End::Budget)
+            return LocalEnd::Ended;
+        while (k < m_order.size() && (!std::isfinite(m_pbestFit[m_order[k]]) || m_pbest.col(m_order[k]) == m_best))
+            ++k;
+        if (k == m_order.size())
+            return LocalEnd::Ended;
+        m_localStart = m_pbest.col(m_order[k]);  // a copy: offerBest() may overwrite that particle's best
+        startFit = m_pbestFit[m_order[k]];
+        start = &m_localStart;
+        ++k;
+    }
 }
 
 SwarmSnapshot Swarm::snapshot() const
@@ -362,7 +390,7 @@ PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::Ve
         return r;
     }
     if (control.recordHistory)
-        r.history.reserve(size_t(m_settings.maxIterations) + 1);
+        r.history.reserve(size_t(m_settings.maxIterations) + 2);
     initialize(warmStart);
 
     double lastSnapshotMs = -1e300;
@@ -413,16 +441,19 @@ PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::Ve
             recallArchive();
         else if (m_settings.timeBudgetMs > 0.0 && elapsedMs() >= m_settings.timeBudgetMs)
             giveUp = StopReason::TimeBudget;
-        if (giveUp == StopReason::MaxIterations || giveUp == StopReason::Stalled) {
-            bool cancelled = false;
-            if (m_local && localSearch(control, t0, cancelled)) {
+        if (m_local && (giveUp == StopReason::MaxIterations || giveUp == StopReason::Stalled)) {
+            const LocalEnd end = localSearch(control, t0);
+            observe(true);  // the history's last entry, and the last snapshot, show what the local search found
+            if (end == LocalEnd::GoalMet) {
                 done = true;
                 break;
             }
-            if (cancelled) {
+            if (end == LocalEnd::Cancelled) {
                 reason = StopReason::Cancelled;
                 break;
             }
+            if (end == LocalEnd::TimedOut)
+                giveUp = StopReason::TimeBudget;
         }
         if (giveUp != StopReason::Converged) {
             reason = (hook && hook->beforeGivingUp(*this)) ? StopReason::Converged : giveUp;

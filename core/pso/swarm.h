@@ -56,8 +56,10 @@ struct PsoResult {
     int restarts = 0;           ///< scatterings after stalls
     long long evaluations = 0;  ///< objective evaluations (one per particle per iteration, plus extras)
     double timeMs = 0.0;
-    std::vector<double> history;  ///< best fitness after initialisation and after each iteration
-    QString message;              ///< why, when reason is InvalidInput
+    /// Best fitness after initialisation and after each iteration, and once more after the local search
+    /// (PsoSettings::localSearch) when it ran.
+    std::vector<double> history;
+    QString message;  ///< why, when reason is InvalidInput
 };
 
 class Swarm;
@@ -133,9 +135,10 @@ public:
 
 private:
     double uniform01() { return m_rng.uniform01(); }
-    /// The local search from the best (PsoSettings::localSearch) with what is left of the budget; true when it met
-    /// the goal. Sets `cancelled` when the control stopped it.
-    bool localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started, bool& cancelled);
+    enum class LocalEnd { Ended, GoalMet, Cancelled, TimedOut };
+    /// The local search from the best (PsoSettings::localSearch) with what is left of the budget, then from the
+    /// other particles' bests while budget is left; how it ended.
+    LocalEnd localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started);
     void updateBests();
     void recallArchive();
 
@@ -166,7 +169,8 @@ private:
     long long m_budget = 0;
     int m_scheduled = 0;
     std::unique_ptr<LocalSearch> m_local;  ///< only with PsoSettings::localSearch
-    Eigen::VectorXd m_localX;
+    Eigen::VectorXd m_localX, m_localStart;
+    std::vector<int> m_order;  ///< particles by their best's fitness, for the local search's starts
 };
 
 }  // namespace gs
