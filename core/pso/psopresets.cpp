@@ -9,8 +9,9 @@ namespace {
 /// exploring to the end (Griewank, Rastrigin) instead of converging for precision; a ring of one neighbour on each
 /// side without the particle itself spreads news slowly and keeps it from collapsing early; reflecting walls keep
 /// particles from piling up on a bound with zero velocity (Rosenbrock, Schwefel); c1 > c2 leans on each particle's
-/// own memory; and the last 10% of the budget goes to the quasi-Newton local search from the best (the precision,
-/// and Rosenbrock's narrow valley, which a swarm crawls along for thousands of iterations).
+/// own memory; and the last 15% of the budget goes to the quasi-Newton local search from the best, then from the
+/// other particles' bests (the precision; Rosenbrock's narrow valley, which a swarm crawls along for thousands of
+/// iterations; and Griewank's basins the leader missed).
 PsoSettings general()
 {
     PsoSettings s;
@@ -23,7 +24,7 @@ PsoSettings general()
     s.ringNeighbours = 1;
     s.excludeSelf = true;
     s.bounds = BoundHandling::Reflect;
-    s.localSearch = 0.1;
+    s.localSearch = 0.15;
     return s;
 }
 
@@ -62,7 +63,7 @@ struct Entry {
 const Entry kPresets[] = {
     {"general",
      "recommended for any problem: inertia 0.8 -> 0.6, c1 1.8, c2 1.4, ring of 1 on each side without itself, "
-     "reflecting walls, the last 10% of the budget a local search from the best",
+     "reflecting walls, the last 15% of the budget a local search from the best",
      &general},
     {"paper", "the paper's swarm: inertia 0.9 -> 0.4 over the iterations, c1 = c2 = 2, global best", &paper},
     {"gaitswarm",
