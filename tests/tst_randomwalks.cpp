@@ -101,6 +101,7 @@ Project randomProject(Draw& d)
     s.warmFraction = d.real(0.0, 1.0);
     s.warmSpread = d.real(0.0, 0.3);
     s.excludeSelf = d.coin();
+    s.localSearch = d.coin(0.3) ? d.real(0.0, 0.3) : 0.0;  // the swarm's own local search, now and then
     return p;
 }
 
