@@ -18,6 +18,8 @@
 #include <QFile>
 #include <QLabel>
 #include <QProcess>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableView>
@@ -25,6 +27,7 @@
 #include <QTest>
 #include <QThread>
 #include <QTimer>
+#include <QWheelEvent>
 
 #include <cmath>
 #include <ctime>
@@ -288,6 +291,44 @@ private Q_SLOTS:
         QCOMPARE(c1->value(), 1.49618);
         doc->undoStack()->undo();  // one undo step a preset
         QVERIFY(doc->project().gait.ik.pso == want && !doc->project().gait.ik.refine);
+    }
+
+    void scrollingThePanelNeverEditsAField()
+    {
+        // A wheel turned over the PSO panel scrolls it, even where the pointer passes over a number or a choice
+        // box: a box takes the wheel only when it has the focus (a click or Tab). (QTest's wheel events are not
+        // spontaneous, so Qt does not hand them on to the scroll area: that part was tried under Xvfb with
+        // xdotool. What is checked here is that no field changes.)
+        MainWindow w(false);
+        w.show();
+        Document* doc = w.document();
+        QVERIFY(settle(doc));
+        FieldForm* form = w.psoPanel()->form();
+        const PsoSettings before = doc->project().gait.ik.pso;
+        const int undoSteps = doc->undoStack()->count();
+        const auto wheel = [](QWidget* target) {
+            const QPointF at(target->width() / 2.0, target->height() / 2.0);
+            QWheelEvent e(at, target->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+            QApplication::sendEvent(target, &e);
+        };
+        for (const char* path : {"pso.c1", "pso.topology", "pso.time_budget_ms", "pso.local_search"}) {
+            QWidget* box = form->editor(form->indexOf(QLatin1String(path)));
+            QVERIFY(box && !box->hasFocus());
+            wheel(box);
+        }
+        QVERIFY(doc->project().gait.ik.pso == before);
+        QCOMPARE(doc->undoStack()->count(), undoSteps);
+        QVERIFY2(form->message().isEmpty(), qPrintable(form->message()));  // nor a refused one (a time below 0)
+        // With the focus, the box takes the wheel: c1 one step down.
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        auto* c1 = qobject_cast<NumberBox*>(form->editor(form->indexOf(QStringLiteral("pso.c1"))));
+        c1->setFocus();
+        QTRY_VERIFY(c1->hasFocus());
+        wheel(c1);
+        QCOMPARE(doc->project().gait.ik.pso.c1, before.c1 - c1->singleStep());
+        QVERIFY(settle(doc));
     }
 
     void stepOneIteration()

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLocale>
@@ -104,11 +105,27 @@ int FieldForm::addField(const FieldInfo& info, const QString& path)
     }
     row.editor->setToolTip(tip);
     row.editor->setObjectName(path);
+    if (info.type != FieldType::Boolean) {
+        row.editor->setFocusPolicy(Qt::StrongFocus);  // not Qt::WheelFocus: a wheel over it does not take focus
+        row.editor->installEventFilter(this);
+    }
     auto* label = new QLabel(QString::fromLatin1(info.key).replace(u'_', u' '));
     label->setToolTip(tip);
     m_form->addRow(label, row.editor);
     m_rows.push_back(row);
     return index;
+}
+
+bool FieldForm::eventFilter(QObject* watched, QEvent* event)
+{
+    if (event->type() == QEvent::Wheel) {
+        auto* w = qobject_cast<QWidget*>(watched);
+        if (w && !w->hasFocus()) {
+            event->ignore();  // handled here, not accepted: QApplication hands it on to the scroll area
+            return true;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 int FieldForm::indexOf(const QString& path) const

@@ -46,6 +46,11 @@ Q_SIGNALS:
     /// A value the field's own range allows (the owner may still refuse it: showMessage() and setValue()).
     void edited(int index, double fileValue);
 
+protected:
+    /// A number or choice box takes the mouse wheel only when it has the keyboard focus (clicked or tabbed to):
+    /// otherwise the wheel scrolls the panel, as over any other part of it, and never edits a field by passing.
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     struct Row {
         FieldInfo info;
