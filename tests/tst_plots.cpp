@@ -571,6 +571,15 @@ void TestPlots::convergenceOfASolveOfOneEvaluation()
     conv.setResult(r);
     conv.customPlot()->replot();
     QCOMPARE(conv.customPlot()->graph(0)->scatterStyle().shape(), QCPScatterStyle::ssNone);
+    // A local search after the last iteration (pso.local_search) adds a history entry: drawn at that iteration.
+    r.status = StopReason::MaxIterations;
+    r.iterations = 3;
+    r.history = {1.0, 0.5, 0.4, 0.3, 1e-6};
+    conv.setResult(r);
+    QCOMPARE(conv.fitnessGraph()->dataCount(), 5);
+    QCOMPARE((conv.fitnessGraph()->data()->constEnd() - 1)->key, 3.0);
+    QCOMPARE((conv.fitnessGraph()->data()->constEnd() - 1)->value, 1e-6);
+    QVERIFY2(conv.summary().contains(QLatin1String("iteration 3 ")), qPrintable(conv.summary()));
 }
 
 void TestPlots::devicePixelRatio()

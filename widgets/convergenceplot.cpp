@@ -151,10 +151,14 @@ void ConvergencePlot::setResult(const IkResult& r)
     if (!r.history.empty()) {
         const int n = int(r.history.size());
         QVector<double> keys(n), values(n);
+        // One entry per iteration from 0, and one more when the swarm's local search ran after its last iteration
+        // (pso.local_search): drawn at that iteration, a last step down.
         for (int i = 0; i < n; ++i) {
             keys[i] = i;
             values[i] = plotted(r.history[size_t(i)]);
         }
+        if (n >= 2 && n == r.iterations + 2)
+            keys[n - 1] = r.iterations;
         m_fitness->setData(keys, values, /*alreadySorted=*/true);
         QVector<int> rises;
         for (int i = 1; i < n; ++i)
@@ -174,7 +178,7 @@ void ConvergencePlot::setResult(const IkResult& r)
         std::sort(marks.begin(), marks.end());
         for (int i : marks)
             addRestartMark(i);
-        m_lastIteration = n - 1;
+        m_lastIteration = int(keys.back());
     }
     if (r.status != StopReason::InvalidInput)
         m_bestRaw = std::isfinite(m_bestRaw) ? std::min(m_bestRaw, r.fitness) : r.fitness;

@@ -39,7 +39,8 @@ public:
     /// one starts a new solve (the curve is cleared first), one at the same iteration replaces the last point.
     /// A restart is marked at the first snapshot whose SwarmSnapshot::restarts is higher than the previous one's.
     void addSnapshot(const SwarmSnapshot& snapshot);
-    /// The finished solve: the curve becomes result.history (x = iteration, history[0] is the initial swarm).
+    /// The finished solve: the curve becomes result.history (x = iteration, history[0] is the initial swarm; an
+    /// entry after the last iteration, the local search's, is drawn at the last iteration).
     /// Restarts are where the history rises (only a restart can raise the swarm's best: the new swarm starts
     /// worse than the best archived); restarts seen live that the history does not show are kept. An empty history
     /// (a solve without recordHistory, or invalid input) keeps the live curve and only updates the summary.
