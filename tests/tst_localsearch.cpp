@@ -31,6 +31,7 @@ public:
     const Eigen::VectorXd& lowerBounds() const override { return m_lb; }
     const Eigen::VectorXd& upperBounds() const override { return m_ub; }
     bool periodic(int) const override { return isPeriodic; }
+    bool satisfied(const Eigen::Ref<const Eigen::VectorXd>& x, double) override { return goal && goal(x); }
     void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::VectorXd> f) override
     {
         for (Eigen::Index i = 0; i < x.cols(); ++i) {
@@ -47,6 +48,7 @@ public:
     bool isPeriodic = false;
     long long violations = 0, evaluations = 0, batches = 0;
     std::function<void(int columns)> onBatch;
+    std::function<bool(const Eigen::VectorXd&)> goal;  ///< Problem::satisfied (none: never)
 
 private:
     Eigen::VectorXd m_lb, m_ub;
@@ -306,17 +308,21 @@ private Q_SLOTS:
         s.w = s.c1 = s.c2 = 0.0;
         s.targetFitness = -std::numeric_limits<double>::infinity();
         s.localSearch = 0.8;  // room for a search from each of the four
-        int chosen = 0;
-        for (int seed = 1; seed <= 200 && chosen == 0; ++seed) {
-            s.seed = std::uint64_t(seed);
-            Swarm probe(p, s);
-            probe.initialize();
-            int best = 0;
-            probe.personalBestFitness().minCoeff(&best);
-            const Eigen::RowVectorXd x = probe.positions().row(0);
-            if (x[best] > 0.2 && (x.array() < -0.2).any())
-                chosen = seed;
-        }
+        // The first seed whose initial swarm has its best in one well (bestInRight) and a particle in the other.
+        const auto seedWith = [&](bool bestInRight) {
+            for (int seed = 1; seed <= 200; ++seed) {
+                s.seed = std::uint64_t(seed);
+                Swarm probe(p, s);
+                probe.initialize();
+                int best = 0;
+                probe.personalBestFitness().minCoeff(&best);
+                const Eigen::RowVectorXd x = probe.positions().row(0);
+                if (bestInRight ? x[best] > 0.2 && (x.array() < -0.2).any() : x[best] < -0.2 && (x.array() > 0.2).any())
+                    return seed;
+            }
+            return 0;
+        };
+        const int chosen = seedWith(true);
         QVERIFY(chosen > 0);
         s.seed = std::uint64_t(chosen);
         PsoControl control;
@@ -325,6 +331,18 @@ private Q_SLOTS:
         QVERIFY2(std::abs(r.best[0] + 1.035579) < 1e-5, qPrintable(QString::number(r.best[0])));
         QVERIFY(r.history[r.history.size() - 2] > 0.0);  // the swarm's own best was in the local well
         QVERIFY(r.evaluations <= 4 * 401);
+
+        // A goal that is not the fitness's minimum (as an IK goal with a pull toward the last pose can be): near
+        // the right-hand well's bottom, met by a later start whose fitness stays above the best's (in the left-hand
+        // well). The answer is the point that meets it, not the lower best.
+        p.goal = [](const Eigen::VectorXd& x) { return x[0] > 0.9 && x[0] < 1.0; };
+        s.seed = std::uint64_t(seedWith(false));  // the best in the left-hand (global) well this time
+        QVERIFY(s.seed > 0);
+        const PsoResult met = Swarm(p, s).run(control);
+        QCOMPARE(met.reason, StopReason::Converged);
+        QVERIFY2(met.best[0] > 0.9 && met.best[0] < 1.0, qPrintable(QString::number(met.best[0])));
+        QVERIFY(met.history[met.history.size() - 2] < 0.0);  // the swarm's best was lower, in the other well
+        QCOMPARE(met.bestFitness, well(met.best));
     }
 };
 

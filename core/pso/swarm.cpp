@@ -292,8 +292,12 @@ void Swarm::step()
 void Swarm::offerBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness, long long evaluationsSpent)
 {
     m_evaluations += evaluationsSpent;
-    if (!(fitness < m_bestFit))
-        return;
+    if (fitness < m_bestFit)
+        adoptBest(x, fitness);
+}
+
+void Swarm::adoptBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness)
+{
     m_bestFit = fitness;
     m_pbestFit[m_bestIndex] = fitness;
     m_pbest.col(m_bestIndex) = x;
@@ -348,8 +352,11 @@ Swarm::LocalEnd Swarm::localSearch(const PsoControl& control, std::chrono::stead
         double f = startFit;
         const LocalSearch::Outcome out = m_local->run(m_localX, f, m_budget - m_evaluations, monitor);
         offerBest(m_localX, f, out.evaluations);
-        if (out.end == LocalSearch::End::GoalMet)
+        if (out.end == LocalSearch::End::GoalMet) {
+            if (m_bestFit < f)  // a goal need not be the fitness's minimum: the point that meets it is the answer
+                adoptBest(m_localX, f);
             return LocalEnd::GoalMet;
+        }
         if (out.end == LocalSearch::End::Interrupted)
             return monitor.cancelled ? LocalEnd::Cancelled : LocalEnd::TimedOut;
         if (out.end == LocalSearch::End::Budget)

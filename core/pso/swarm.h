@@ -141,6 +141,8 @@ private:
     LocalEnd localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started);
     void updateBests();
     void recallArchive();
+    /// `x` becomes the swarm's best (and the best particle's own), whatever its fitness.
+    void adoptBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness);
 
     Problem& m_problem;
     PsoSettings m_settings;
