@@ -29,7 +29,7 @@ LocalSearch::LocalSearch(Problem& problem)
     m_batch.resize(m_dim, std::max(2 * m_dim, kTrialSteps));
     m_batchFit.resize(m_batch.cols());
     m_h.resize(m_dim, m_dim);
-    for (Eigen::VectorXd* v : {&m_g, &m_gNew, &m_p, &m_s, &m_y, &m_hy, &m_xNew})
+    for (Eigen::VectorXd* v : {&m_g, &m_gNew, &m_p, &m_s, &m_y, &m_hy, &m_xNew, &m_span})
         v->resize(m_dim);
 }
 
@@ -49,22 +49,22 @@ void LocalSearch::gradient(const Eigen::VectorXd& x, Eigen::VectorXd& g)
         const double h = kRelativeStep * std::max(std::abs(x[d]), kStepFloor * m_range[d]);
         m_batch.col(2 * d) = x;
         m_batch.col(2 * d + 1) = x;
-        // Inside the box (a one-sided difference at a bound); a periodic coordinate goes round instead.
-        m_batch(d, 2 * d) = m_periodic[size_t(d)] ? x[d] + h : std::min(x[d] + h, m_ub[d]);
-        m_batch(d, 2 * d + 1) = m_periodic[size_t(d)] ? x[d] - h : std::max(x[d] - h, m_lb[d]);
+        if (m_periodic[size_t(d)]) {  // goes round
+            m_batch(d, 2 * d) = wrapInto(x[d] + h, m_lb[d], m_range[d]);
+            m_batch(d, 2 * d + 1) = wrapInto(x[d] - h, m_lb[d], m_range[d]);
+            m_span[d] = h + h;
+        } else {  // inside the box: a one-sided difference at a bound
+            const double up = std::min(x[d] + h, m_ub[d]), down = std::max(x[d] - h, m_lb[d]);
+            m_batch(d, 2 * d) = up;
+            m_batch(d, 2 * d + 1) = down;
+            m_span[d] = (up - x[d]) + (x[d] - down);
+        }
     }
-    for (int d = 0; d < n; ++d)
-        if (m_periodic[size_t(d)])
-            for (int c = 2 * d; c <= 2 * d + 1; ++c)
-                m_batch(d, c) = wrapInto(m_batch(d, c), m_lb[d], m_range[d]);
     m_problem.evaluate(m_batch.leftCols(2 * n), m_batchFit.head(2 * n));
     for (int d = 0; d < n; ++d) {
-        const double h = kRelativeStep * std::max(std::abs(x[d]), kStepFloor * m_range[d]);
-        const double up = m_periodic[size_t(d)] ? h : std::min(x[d] + h, m_ub[d]) - x[d];
-        const double down = m_periodic[size_t(d)] ? h : x[d] - std::max(x[d] - h, m_lb[d]);
         const double df = m_batchFit[2 * d] - m_batchFit[2 * d + 1];
         // A flat coordinate (no range) or a fitness that is not finite on either side gives no direction.
-        g[d] = up + down > 0.0 && std::isfinite(df) ? df / (up + down) : 0.0;
+        g[d] = m_span[d] > 0.0 && std::isfinite(df) ? df / m_span[d] : 0.0;
     }
 }
 

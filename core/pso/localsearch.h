@@ -66,6 +66,7 @@ private:
     Eigen::VectorXd m_batchFit;
     Eigen::MatrixXd m_h;  ///< inverse Hessian estimate
     Eigen::VectorXd m_g, m_gNew, m_p, m_s, m_y, m_hy, m_xNew;
+    Eigen::VectorXd m_span;  ///< each coordinate's central difference: the distance between its two points
 };
 
 }  // namespace gs

@@ -10,6 +10,13 @@
 
 namespace gs {
 
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
 Swarm::Swarm(Problem& problem, const PsoSettings& settings)
     : m_problem(problem)
     , m_settings(settings)
@@ -58,7 +65,6 @@ Swarm::Swarm(Problem& problem, const PsoSettings& settings)
         m_scheduled = int(std::clamp<long long>(m_swarmCap / m_n - 1, 1, std::max(1, settings.maxIterations)));
         m_local = std::make_unique<LocalSearch>(problem);
         m_localX.resize(m_dim);
-        m_localStart.resize(m_dim);
         m_order.resize(size_t(m_n));
     }
 
@@ -310,32 +316,34 @@ void Swarm::adoptBest(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness
     updateBests();
 }
 
+bool Swarm::meetsGoal(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness)
+{
+    return fitness <= m_settings.targetFitness || m_problem.satisfied(x, fitness);
+}
+
+bool Swarm::outOfTime(std::chrono::steady_clock::time_point started) const
+{
+    return m_settings.timeBudgetMs > 0.0 && msSince(started) >= m_settings.timeBudgetMs;
+}
+
 Swarm::LocalEnd Swarm::localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started)
 {
     struct Monitor final : LocalSearch::Monitor {
-        const Swarm& swarm;
+        Swarm& swarm;
         const PsoControl& control;
         std::chrono::steady_clock::time_point started;
         bool cancelled = false, timedOut = false;
-        Monitor(const Swarm& s, const PsoControl& c, std::chrono::steady_clock::time_point t0)
+        Monitor(Swarm& s, const PsoControl& c, std::chrono::steady_clock::time_point t0)
             : swarm(s)
             , control(c)
             , started(t0)
         {
         }
-        double elapsedMs() const
-        {
-            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-        }
-        bool improved(const Eigen::VectorXd& x, double f) override
-        {
-            return f <= swarm.m_settings.targetFitness || swarm.m_problem.satisfied(x, f);
-        }
+        bool improved(const Eigen::VectorXd& x, double f) override { return swarm.meetsGoal(x, f); }
         bool interrupted() override
         {
             cancelled = control.stop.stop_requested();
-            timedOut =
-                !cancelled && swarm.m_settings.timeBudgetMs > 0.0 && elapsedMs() >= swarm.m_settings.timeBudgetMs;
+            timedOut = !cancelled && swarm.outOfTime(started);
             return cancelled || timedOut;
         }
     } monitor(*this, control, started);
@@ -345,11 +353,9 @@ Swarm::LocalEnd Swarm::localSearch(const PsoControl& control, std::chrono::stead
     for (int i = 0; i < m_n; ++i)
         m_order[size_t(i)] = i;
     std::sort(m_order.begin(), m_order.end(), [this](int a, int b) { return m_pbestFit[a] < m_pbestFit[b]; });
-    const Eigen::VectorXd* start = &m_best;
-    double startFit = m_bestFit;
+    m_localX = m_best;
+    double f = m_bestFit;
     for (size_t k = 0;;) {
-        m_localX = *start;
-        double f = startFit;
         const LocalSearch::Outcome out = m_local->run(m_localX, f, m_budget - m_evaluations, monitor);
         offerBest(m_localX, f, out.evaluations);
         if (out.end == LocalSearch::End::GoalMet) {
@@ -365,9 +371,8 @@ Swarm::LocalEnd Swarm::localSearch(const PsoControl& control, std::chrono::stead
             ++k;
         if (k == m_order.size())
             return LocalEnd::Ended;
-        m_localStart = m_pbest.col(m_order[k]);  // a copy: offerBest() may overwrite that particle's best
-        startFit = m_pbestFit[m_order[k]];
-        start = &m_localStart;
+        m_localX = m_pbest.col(m_order[k]);  // the next start
+        f = m_pbestFit[m_order[k]];
         ++k;
     }
 }
@@ -387,9 +392,8 @@ SwarmSnapshot Swarm::snapshot() const
 
 PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::VectorXd* warmStart)
 {
-    using Clock = std::chrono::steady_clock;
-    const auto t0 = Clock::now();
-    const auto elapsedMs = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto elapsedMs = [t0] { return msSince(t0); };
     PsoResult r;
     if (!m_error.isEmpty()) {
         r.reason = StopReason::InvalidInput;
@@ -446,7 +450,7 @@ PsoResult Swarm::run(const PsoControl& control, SwarmHook* hook, const Eigen::Ve
         }
         if (giveUp != StopReason::Converged)
             recallArchive();
-        else if (m_settings.timeBudgetMs > 0.0 && elapsedMs() >= m_settings.timeBudgetMs)
+        else if (outOfTime(t0))
             giveUp = StopReason::TimeBudget;
         if (m_local && (giveUp == StopReason::MaxIterations || giveUp == StopReason::Stalled)) {
             const LocalEnd end = localSearch(control, t0);

@@ -139,6 +139,10 @@ private:
     /// The local search from the best (PsoSettings::localSearch) with what is left of the budget, then from the
     /// other particles' bests while budget is left; how it ended.
     LocalEnd localSearch(const PsoControl& control, std::chrono::steady_clock::time_point started);
+    /// The run's goal: the target fitness, or the problem satisfied.
+    bool meetsGoal(const Eigen::Ref<const Eigen::VectorXd>& x, double fitness);
+    /// Whether the time budget (if any) is spent, counting from `started`.
+    bool outOfTime(std::chrono::steady_clock::time_point started) const;
     void updateBests();
     void recallArchive();
     /// `x` becomes the swarm's best (and the best particle's own), whatever its fitness.
@@ -171,8 +175,8 @@ private:
     long long m_budget = 0;
     int m_scheduled = 0;
     std::unique_ptr<LocalSearch> m_local;  ///< only with PsoSettings::localSearch
-    Eigen::VectorXd m_localX, m_localStart;
-    std::vector<int> m_order;  ///< particles by their best's fitness, for the local search's starts
+    Eigen::VectorXd m_localX;              ///< the local search's point: each start, then where it went
+    std::vector<int> m_order;              ///< particles by their best's fitness, for the local search's starts
 };
 
 }  // namespace gs
