@@ -70,6 +70,20 @@ void ProjectPanel::apply(int index, double v)
     m_doc->editProject(p, tr("Set %1").arg(path), path);
 }
 
+namespace {
+/// The paper's IK-PSO has no refinement and GaitSwarm's default has it: in this panel, whose settings drive the IK,
+/// those two presets mean the whole method, refinement included. (A preset in a file or on the command line sets
+/// only the swarm.) Nothing for the other presets.
+std::optional<bool> refinementOfPreset(const QString& name)
+{
+    if (name == QLatin1String("paper"))
+        return false;
+    if (name == QLatin1String("gaitswarm"))
+        return true;
+    return std::nullopt;
+}
+}  // namespace
+
 PsoPanel::PsoPanel(Document* doc, QWidget* parent)
     : ProjectPanel(
           doc, [](const Project& p) { return p.gait.ik.validate(); }, parent)
@@ -80,10 +94,9 @@ PsoPanel::PsoPanel(Document* doc, QWidget* parent)
         const QString label = i.name == QLatin1String("gaitswarm") ? tr("GaitSwarm default") : i.name;
         m_presets->addItem(label, i.name);
         QString tip = i.description;
-        if (i.name == QLatin1String("paper"))
-            tip += tr(" Turns the refinement off: the paper's swarm alone.");
-        else if (i.name == QLatin1String("gaitswarm"))
-            tip += tr(" Turns the refinement on.");
+        if (const std::optional<bool> refine = refinementOfPreset(i.name))
+            tip +=
+                *refine ? tr(" Turns the refinement on.") : tr(" Turns the refinement off: the paper's swarm alone.");
         m_presets->setItemData(m_presets->count() - 1, tip, Qt::ToolTipRole);
     }
     m_presets->setObjectName(QStringLiteral("presets"));
@@ -104,12 +117,8 @@ bool PsoPanel::applyPreset(const QString& name)
     if (!s)
         return false;
     p.gait.ik.pso = *s;
-    // The paper's IK-PSO has no refinement and GaitSwarm's default has it: in this panel, whose settings drive the
-    // IK, the two presets mean the whole method. (A preset in a file or on the command line sets only the swarm.)
-    if (name == QLatin1String("paper"))
-        p.gait.ik.refine = false;
-    else if (name == QLatin1String("gaitswarm"))
-        p.gait.ik.refine = true;
+    if (const std::optional<bool> refine = refinementOfPreset(name))
+        p.gait.ik.refine = *refine;
     m_doc->editProject(p, tr("Apply preset %1").arg(name));
     return true;
 }
