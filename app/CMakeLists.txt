@@ -26,9 +26,11 @@ qt_add_executable(gaitswarm-render render/main.cpp)
 target_link_libraries(gaitswarm-render PRIVATE gaitswarm_widgets gaitswarm_warnings)
 
 # gaitswarm: the designer window. Its main window is a small library of its own so that the tests drive the real
-# window; the executable is main.cpp.
+# window (and its command line and screenshot harness); the executable is main.cpp.
 qt_add_library(gaitswarm_designer STATIC
     designer/mainwindow.h designer/mainwindow.cpp designer/mainwindow_files.cpp designer/mainwindow_layout.cpp
+    designer/mainwindow_sync.cpp
+    designer/designeroptions.h designer/designeroptions.cpp designer/screenshotter.h designer/screenshotter.cpp
 )
 target_include_directories(gaitswarm_designer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/designer)
 target_link_libraries(gaitswarm_designer PUBLIC gaitswarm_widgets PRIVATE gaitswarm_warnings)

@@ -43,6 +43,7 @@ target_link_libraries(bench_sim PRIVATE gaitswarm_core gaitswarm_warnings)
 # The designer window (QBENCHMARK and timed scripted interactions), offscreen: a Qt Test program, not a test.
 qt_add_executable(bench_designer bench_designer.cpp)
 target_link_libraries(bench_designer PRIVATE gaitswarm_designer Qt6::Test gaitswarm_warnings)
+target_include_directories(bench_designer PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support/designerparts.h
 
 # The tuner: tuned against the built-in walk, threads, and against pagmo2's cmaes and pso on the same problem.
 add_executable(bench_tune bench_tune.cpp)

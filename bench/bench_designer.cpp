@@ -4,10 +4,10 @@
 // regeneration after one edit. Run offscreen:
 //   QT_QPA_PLATFORM=offscreen ./build-bench/bench/bench_designer -iterations 200
 
-#include "document.h"
 #include "ik/iksolver.h"
 #include "mainwindow.h"
 #include "robotview.h"
+#include "support/designerparts.h"
 #include "tunedialog.h"
 
 #include <QApplication>
@@ -21,13 +21,13 @@
 using namespace gs;
 
 namespace {
-bool settle(Document* doc)
+bool settle(const DesignerParts& doc)
 {
     QElapsedTimer t;
     t.start();
     while (t.elapsed() < 20000) {
         QApplication::processEvents(QEventLoop::AllEvents, 5);
-        if (!doc->solving() && !doc->generating())
+        if (!doc.ik->solving() && !doc.walk->generating())
             return true;
     }
     return false;
@@ -49,9 +49,9 @@ private Q_SLOTS:
     {
         QFETCH(int, particles);
         // A real snapshot of the robot leg's swarm, drawn into an 800x600 image, as paintEvent draws the widget.
-        Document doc;
-        QVERIFY(settle(&doc));
-        IkSettings s = doc.project().gait.ik;
+        DesignerSession doc;
+        QVERIFY(settle(doc));
+        IkSettings s = doc.model->project().gait.ik;
         s.pso.particles = particles;
         s.refine = false;
         s.pso.maxIterations = 3;
@@ -59,14 +59,14 @@ private Q_SLOTS:
         PsoControl c;
         c.snapshotIntervalMs = 0;
         c.onSnapshot = [&](const SwarmSnapshot& x) { snap = x; };
-        IkSolver(doc.ikModel(), s).solve(doc.ikGoal(), c);
+        IkSolver(doc.ik->model(), s).solve(doc.ik->goal(), c);
         QVERIFY(snap && snap->pointsX.cols() == particles);
         RobotView view;
         view.resize(800, 600);
-        view.setModel(doc.ikModel());
-        view.setPose(doc.ikPose());
+        view.setModel(doc.ik->model());
+        view.setPose(doc.ik->pose());
         view.setSwarm(snap);
-        view.setTarget(doc.ikTarget());
+        view.setTarget(doc.ik->target());
         view.fit();
         QImage image(view.size() * view.devicePixelRatio(), QImage::Format_ARGB32_Premultiplied);
         QBENCHMARK { view.render(&image); }
@@ -78,15 +78,15 @@ private Q_SLOTS:
         // result back on the UI thread, the view repainted. Median of 51 drops.
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         std::vector<double> ms;
         for (int i = 0; i < 51; ++i) {
-            const Eigen::Vector2d from = doc->ikTarget(), to = from + Eigen::Vector2d(i % 2 ? 0.01 : -0.01, 0.005);
-            QSignalSpy done(doc, &Document::solveFinished);
+            const Eigen::Vector2d from = doc.ik->target(), to = from + Eigen::Vector2d(i % 2 ? 0.01 : -0.01, 0.005);
+            QSignalSpy done(doc.ik, &IkController::solveFinished);
             QElapsedTimer t;
             t.start();
-            doc->moveIkTarget(from, to);
+            doc.ik->moveTarget(from, to);
             QVERIFY(done.wait(5000));
             w.view()->repaint();
             ms.push_back(t.nsecsElapsed() / 1e6);
@@ -106,7 +106,7 @@ private Q_SLOTS:
         QFETCH(bool, tuning);
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         TuneDialog tuner(doc, &w);
         if (tuning) {
@@ -127,7 +127,7 @@ private Q_SLOTS:
         });
         probe.start();
         RobotView* view = w.view();
-        const QPointF from = view->toScreen(doc->ikTarget());
+        const QPointF from = view->toScreen(doc.ik->target());
         QTest::mousePress(view, Qt::LeftButton, {}, from.toPoint());
         for (int i = 1; i <= 100; ++i) {
             const QPointF p = from + QPointF(i * 0.6, -i * 0.3);
@@ -147,22 +147,22 @@ private Q_SLOTS:
     void walkAfterOneEdit()
     {
         // An edit to the walk (the step length), to the regenerated walk back on the UI thread. Median of 21.
-        Document doc;
-        QVERIFY(settle(&doc));
+        DesignerSession doc;
+        QVERIFY(settle(doc));
         std::vector<double> ms;
         for (int i = 0; i < 21; ++i) {
-            Project p = doc.project();
+            Project p = doc.model->project();
             p.gait.stepLength = 0.04 + 0.001 * ((i + 1) % 2);  // every edit changes the walk
-            QSignalSpy done(&doc, &Document::gaitFinished);
+            QSignalSpy done(doc.walk, &WalkController::gaitFinished);
             QElapsedTimer t;
             t.start();
-            doc.editProject(p, QStringLiteral("step length"));
+            doc.model->editProject(p, QStringLiteral("step length"));
             QVERIFY(done.wait(10000));
             ms.push_back(t.nsecsElapsed() / 1e6);
         }
         std::sort(ms.begin(), ms.end());
         qInfo("walk regenerated after one edit: median %.2f ms, max %.2f ms (21 edits, %zu frames)", ms[ms.size() / 2],
-              ms.back(), doc.gait()->frames.size());
+              ms.back(), doc.walk->gait()->frames.size());
     }
 };
 

@@ -68,16 +68,16 @@ add_dependencies(tst_render gaitswarm-render)
 target_compile_definitions(tst_render PRIVATE GAITSWARM_RENDER="$<TARGET_FILE:gaitswarm-render>")
 
 # The designer window, driven with real widgets and mouse events (offscreen), and its executable.
-gaitswarm_test(tst_designer LABELS gui LIBS gaitswarm_designer)
+gaitswarm_test(tst_designer LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_designer)
 add_dependencies(tst_designer gaitswarm gaitswarm-cli)
 target_compile_definitions(tst_designer PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gaitswarm-cli>"
                                                 GAITSWARM_DESIGNER="$<TARGET_FILE:gaitswarm>")
 # Results with provenance: jobs held in flight while the user edits, and 200 random interleavings.
-gaitswarm_test(tst_provenance LABELS gui LIBS gaitswarm_designer)
+gaitswarm_test(tst_provenance LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_designer)
 # Undo as actions: field, keyframe and joint-limit commands, gestures, 1000 random edits undone and redone.
-gaitswarm_test(tst_undo LABELS gui LIBS gaitswarm_widgets)
+gaitswarm_test(tst_undo LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_widgets)
 # The window's layout at 1366x768 and 1920x1080, per mode (offscreen).
-gaitswarm_test(tst_layout LABELS gui LIBS gaitswarm_designer)
+gaitswarm_test(tst_layout LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_designer)
 
 # `cmake --install` into a DESTDIR: the files land and the installed CLI runs.
 add_test(NAME install_into_destdir
@@ -86,7 +86,7 @@ add_test(NAME install_into_destdir
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 set_tests_properties(install_into_destdir PROPERTIES LABELS cli)
 # The designer's robot panel on a real pseudo-terminal.
-gaitswarm_test(tst_linkpanel LABELS gui SOURCES support/pty.h support/fakeservo.h LIBS gaitswarm_widgets util)
+gaitswarm_test(tst_linkpanel LABELS gui SOURCES support/pty.h support/fakeservo.h support/designerparts.h LIBS gaitswarm_widgets util)
 # File > Import URDF...'s dialog, real widgets offscreen.
 gaitswarm_test(tst_urdfdialog LABELS gui LIBS gaitswarm_widgets)
 # The designer's plots (QCustomPlot) as real widgets, once at the normal scale and once at a device pixel ratio of 2.
@@ -133,4 +133,4 @@ gaitswarm_test(tst_tunecli LABELS cli SOURCES support/clirun.h)
 add_dependencies(tst_tunecli gaitswarm-cli)
 target_compile_definitions(tst_tunecli PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gaitswarm-cli>")
 # The tuning dialog, driven with real widgets (offscreen); each run a few short walks in physics.
-gaitswarm_test(tst_tunedialog LABELS gui LIBS gaitswarm_widgets)
+gaitswarm_test(tst_tunedialog LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_widgets)

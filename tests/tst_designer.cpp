@@ -1,6 +1,5 @@
 // The designer window, driven as a user drives it: real widgets, real mouse events (offscreen), the real solver.
 
-#include "document.h"
 #include "fieldform.h"
 #include "io/gaitfile.h"
 #include "jointlimitsmodel.h"
@@ -9,6 +8,7 @@
 #include "pso/psopresets.h"
 #include "qcustomplotinclude.h"
 #include "robotview.h"
+#include "support/designerparts.h"
 #include "torqueplot.h"
 
 #include <QAbstractItemModelTester>
@@ -52,15 +52,15 @@ void drag(QWidget* w, QPointF from, QPointF to, int steps = 10, const std::funct
 }
 
 /// Waits until the document has no solve and no walk in flight, and the last results arrived.
-bool settle(Document* doc, int ms = 10000)
+bool settle(const DesignerParts& doc, int ms = 10000)
 {
     QElapsedTimer t;
     t.start();
     while (t.elapsed() < ms) {
         QApplication::processEvents(QEventLoop::AllEvents, 10);
-        if (!doc->solving() && !doc->generating()) {
+        if (!doc.ik->solving() && !doc.walk->generating()) {
             QApplication::processEvents();
-            if (!doc->solving() && !doc->generating())
+            if (!doc.ik->solving() && !doc.walk->generating())
                 return true;
         }
     }
@@ -68,11 +68,11 @@ bool settle(Document* doc, int ms = 10000)
 }
 
 /// The achieved point of the document's goal, recomputed by forward kinematics from the solver's angles.
-Eigen::Vector2d footOf(const Document* doc)
+Eigen::Vector2d footOf(const DesignerParts& doc)
 {
-    const auto model = doc->ikModel();
-    const auto pose = model->pose(doc->ikResult()->angles);
-    return pose.point(*model, doc->ikPoint());
+    const auto model = doc.ik->model();
+    const auto pose = model->pose(doc.ik->result()->angles);
+    return pose.point(*model, doc.ik->point());
 }
 
 int countColour(const QImage& img, QRgb c)
@@ -95,24 +95,24 @@ private Q_SLOTS:
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         RobotView* view = w.view();
-        const Eigen::Vector2d start = doc->ikTarget();
+        const Eigen::Vector2d start = doc.ik->target();
         const QPointF from = view->toScreen(start);
         const QPointF to = from + QPointF(40, -30);  // forward and up
         const Eigen::Vector2d drop = view->toWorld(to);
-        const int before = doc->undoStack()->count();
+        const int before = doc.model->undoStack()->count();
         drag(view, from, to);
         QVERIFY(settle(doc));
-        QVERIFY(doc->ikResult() && doc->ikResult()->converged());
-        QVERIFY((doc->ikTarget() - drop).norm() < 1e-12);                     // the target is where it was dropped
-        QVERIFY((footOf(doc) - drop).norm() <= 1e-6);                         // and the foot on it, by FK of the angles
-        QVERIFY(QLineF(view->toScreen(doc->ikTarget()), to).length() < 0.5);  // the handle sits at the drop point
-        QCOMPARE(doc->undoStack()->count(), before + 1);                      // a whole drag is one undo step
-        doc->undoStack()->undo();
+        QVERIFY(doc.ik->result() && doc.ik->result()->converged());
+        QVERIFY((doc.ik->target() - drop).norm() < 1e-12);  // the target is where it was dropped
+        QVERIFY((footOf(doc) - drop).norm() <= 1e-6);       // and the foot on it, by FK of the angles
+        QVERIFY(QLineF(view->toScreen(doc.ik->target()), to).length() < 0.5);  // the handle sits at the drop point
+        QCOMPARE(doc.model->undoStack()->count(), before + 1);                 // a whole drag is one undo step
+        doc.model->undoStack()->undo();
         QVERIFY(settle(doc));
-        QVERIFY((doc->ikTarget() - start).norm() < 1e-12);
+        QVERIFY((doc.ik->target() - start).norm() < 1e-12);
         QVERIFY((footOf(doc) - start).norm() <= 1e-6);
     }
 
@@ -120,49 +120,49 @@ private Q_SLOTS:
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
-        doc->setMode(DesignMode::Gait);
+        const DesignerParts doc = partsOf(w);
+        doc.model->setMode(DesignMode::Gait);
         QVERIFY(settle(doc));
         // A frame in the middle of step 2's single support.
-        const std::vector<GaitFrame>& frames = doc->gait()->frames;
+        const std::vector<GaitFrame>& frames = doc.walk->gait()->frames;
         std::vector<int> step2;
         for (size_t i = 0; i < frames.size(); ++i)
             if (frames[i].step == 2 && frames[i].phase != GaitPhase::DoubleSupport)
                 step2.push_back(int(i));
         QVERIFY(!step2.empty());
         const int f = step2[step2.size() / 2];
-        doc->setCurrentFrame(f);
+        doc.walk->setCurrentFrame(f);
         QApplication::processEvents();
-        const Eigen::Vector2d before = doc->gait()->frames[size_t(f)].swing;
+        const Eigen::Vector2d before = doc.walk->gait()->frames[size_t(f)].swing;
         RobotView* view = w.view();
         const QPointF from = view->toScreen(before);
         const QPointF to = from + QPointF(6, -12);  // forward and up
         const Eigen::Vector2d drop = view->toWorld(to);
-        const int undoBefore = doc->undoStack()->count();
+        const int undoBefore = doc.model->undoStack()->count();
         drag(view, from, to, 6, [&] { QApplication::processEvents(); });
         QVERIFY(settle(doc));
-        QCOMPARE(doc->project().gait.keyframes.size(), size_t(1));  // a whole drag: one keyframe, one undo step
-        QCOMPARE(doc->project().gait.keyframes[0].step, 2);
-        QCOMPARE(doc->undoStack()->count(), undoBefore + 1);
-        QVERIFY(doc->isModified());
-        const GaitFrame& after = doc->gait()->frames[size_t(f)];
+        QCOMPARE(doc.model->project().gait.keyframes.size(), size_t(1));  // a whole drag: one keyframe, one undo step
+        QCOMPARE(doc.model->project().gait.keyframes[0].step, 2);
+        QCOMPARE(doc.model->undoStack()->count(), undoBefore + 1);
+        QVERIFY(doc.model->isModified());
+        const GaitFrame& after = doc.walk->gait()->frames[size_t(f)];
         QCOMPARE(after.status, StopReason::Converged);
         QVERIFY2((after.swing - drop).norm() <= 1e-5, qPrintable(QString::number((after.swing - drop).norm())));
         // The keyframe is a diamond on the timeline at that frame.
-        QCOMPARE(doc->keyframeFrames().size(), size_t(1));
-        QVERIFY(std::abs(doc->keyframeFrames()[0].first - f) <= 1);
-        doc->undoStack()->undo();
+        QCOMPARE(doc.walk->keyframeFrames().size(), size_t(1));
+        QVERIFY(std::abs(doc.walk->keyframeFrames()[0].first - f) <= 1);
+        doc.model->undoStack()->undo();
         QVERIFY(settle(doc));
-        QVERIFY(doc->project().gait.keyframes.empty());
-        QVERIFY((doc->gait()->frames[size_t(f)].swing - before).norm() < 1e-9);
-        QVERIFY(!doc->isModified());
+        QVERIFY(doc.model->project().gait.keyframes.empty());
+        QVERIFY((doc.walk->gait()->frames[size_t(f)].swing - before).norm() < 1e-9);
+        QVERIFY(!doc.model->isModified());
     }
 
     void aLiveDragNeverStallsTheEventLoop()
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         // A 1 ms timer records the longest gap between its ticks while 100 moves each start a solve, and how much
         // of it the UI thread spent running (what our code costs; the rest is other processes' turns on the CPU).
@@ -188,7 +188,7 @@ private Q_SLOTS:
             lastCpu = cpu;
         });
         probe.start();
-        const QPointF from = w.view()->toScreen(doc->ikTarget());
+        const QPointF from = w.view()->toScreen(doc.ik->target());
         QTest::mousePress(w.view(), Qt::LeftButton, {}, from.toPoint());
         for (int i = 1; i <= 100; ++i) {
             const QPointF p = from + QPointF(i * 0.6, -i * 0.3);
@@ -227,18 +227,18 @@ private Q_SLOTS:
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         JointLimitsModel* m = w.jointLimits();
         QAbstractItemModelTester tester(m, QAbstractItemModelTester::FailureReportingMode::QtTest);
         // Knee at most -20 degrees: the next solve keeps both knees there.
         QVERIFY(m->setData(m->index(1, JointLimitsModel::MaxDeg), -20.0));
         QVERIFY(settle(doc));
-        QVERIFY(std::abs(doc->project().robot.biped.knee.maxRad - (-20 * M_PI / 180)) < 1e-12);
-        QVERIFY(doc->ikResult()->converged());
+        QVERIFY(std::abs(doc.model->project().robot.biped.knee.maxRad - (-20 * M_PI / 180)) < 1e-12);
+        QVERIFY(doc.ik->result()->converged());
         for (int j : {1, 4})
-            QVERIFY(doc->ikResult()->angles[j] <= -20 * M_PI / 180 + 1e-12);
-        QVERIFY(doc->isModified());
+            QVERIFY(doc.ik->result()->angles[j] <= -20 * M_PI / 180 + 1e-12);
+        QVERIFY(doc.model->isModified());
         // Refused: min above max, a limit outside the calibrated servo range, not a number. The model is unchanged.
         const RobotDescription kept = m->robot();
         QVERIFY(!m->setData(m->index(1, JointLimitsModel::MinDeg), 10.0));
@@ -250,32 +250,32 @@ private Q_SLOTS:
         QVERIFY(!m->setData(m->index(2, JointLimitsModel::MinDeg), QStringLiteral("steep")));
         QVERIFY(w.limitsMessage().contains(QLatin1String("not a number")));
         QVERIFY(m->robot() == kept);
-        QVERIFY(doc->project().robot == kept);
-        doc->undoStack()->undo();
-        QVERIFY(doc->project().robot == defaultProject().robot);
-        QVERIFY(!doc->isModified());
+        QVERIFY(doc.model->project().robot == kept);
+        doc.model->undoStack()->undo();
+        QVERIFY(doc.model->project().robot == defaultProject().robot);
+        QVERIFY(!doc.model->isModified());
     }
 
     void psoEditsReachTheSolverAndPresetsSetEveryField()
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         FieldForm* form = w.psoPanel()->form();
         auto* particles = qobject_cast<NumberBox*>(form->editor(form->indexOf(QStringLiteral("pso.particles"))));
         QVERIFY(particles);
         particles->setValue(40);  // as typing 40 and pressing Enter does
         QVERIFY(settle(doc));
-        QCOMPARE(doc->project().gait.ik.pso.particles, 40);
+        QCOMPARE(doc.model->project().gait.ik.pso.particles, 40);
         // The re-solve starts from the last pose and its refinement alone converges (a swarm of one is drawn); the
         // paper's swarm, stepped, shows the new size.
-        QVERIFY(doc->ikResult() && doc->ikResult()->converged());
-        QSignalSpy snaps(doc, &Document::snapshotChanged);
-        doc->startStepping();
-        QTRY_VERIFY_WITH_TIMEOUT(snaps.size() >= 1 && doc->snapshot() && doc->snapshot()->iteration == 0, 5000);
-        QCOMPARE(doc->snapshot()->positions.cols(), 40);  // the solver's swarm has 40 particles
-        doc->cancel();
+        QVERIFY(doc.ik->result() && doc.ik->result()->converged());
+        QSignalSpy snaps(doc.ik, &IkController::snapshotChanged);
+        doc.ik->startStepping();
+        QTRY_VERIFY_WITH_TIMEOUT(snaps.size() >= 1 && doc.ik->snapshot() && doc.ik->snapshot()->iteration == 0, 5000);
+        QCOMPARE(doc.ik->snapshot()->positions.cols(), 40);  // the solver's swarm has 40 particles
+        doc.cancel();
         QVERIFY(settle(doc));
         // Out of range: refused with the limit named, the old value kept.
         auto* c1 = qobject_cast<NumberBox*>(form->editor(form->indexOf(QStringLiteral("pso.c1"))));
@@ -283,23 +283,23 @@ private Q_SLOTS:
         QVERIFY2(form->message().contains(QLatin1String("pso.c1 = 9: must lie in [0, 4.5]")),
                  qPrintable(form->message()));
         QCOMPARE(c1->value(), 1.49618);
-        QCOMPARE(doc->project().gait.ik.pso.c1, 1.49618);
+        QCOMPARE(doc.model->project().gait.ik.pso.c1, 1.49618);
         // A preset sets every field of the algorithm, keeping the budget and the seed.
         // (The paper's pure swarm takes seconds over the walk, 121 of 465 frames unconverged: the next edit
         // supersedes it, so no settle here.)
         QVERIFY(w.psoPanel()->applyPreset(QStringLiteral("paper")));
-        const PsoSettings want = *withPsoPreset(QStringLiteral("paper"), doc->project().gait.ik.pso);
-        QVERIFY(doc->project().gait.ik.pso == want);
-        QCOMPARE(doc->project().gait.ik.pso.particles, 40);
-        QCOMPARE(c1->value(), 2.0);               // the panel shows it
-        QVERIFY(!doc->project().gait.ik.refine);  // the paper's method: the swarm alone
+        const PsoSettings want = *withPsoPreset(QStringLiteral("paper"), doc.model->project().gait.ik.pso);
+        QVERIFY(doc.model->project().gait.ik.pso == want);
+        QCOMPARE(doc.model->project().gait.ik.pso.particles, 40);
+        QCOMPARE(c1->value(), 2.0);                     // the panel shows it
+        QVERIFY(!doc.model->project().gait.ik.refine);  // the paper's method: the swarm alone
         QVERIFY(w.psoPanel()->applyPreset(QStringLiteral("gaitswarm")));
         QVERIFY(settle(doc));
-        QVERIFY(doc->project().gait.ik.pso == *withPsoPreset(QStringLiteral("gaitswarm"), want));
-        QVERIFY(doc->project().gait.ik.refine);
+        QVERIFY(doc.model->project().gait.ik.pso == *withPsoPreset(QStringLiteral("gaitswarm"), want));
+        QVERIFY(doc.model->project().gait.ik.refine);
         QCOMPARE(c1->value(), 1.49618);
-        doc->undoStack()->undo();  // one undo step a preset
-        QVERIFY(doc->project().gait.ik.pso == want && !doc->project().gait.ik.refine);
+        doc.model->undoStack()->undo();  // one undo step a preset
+        QVERIFY(doc.model->project().gait.ik.pso == want && !doc.model->project().gait.ik.refine);
     }
 
     void scrollingThePanelNeverEditsAField()
@@ -310,11 +310,11 @@ private Q_SLOTS:
         // xdotool. What is checked here is that no field changes.)
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         FieldForm* form = w.psoPanel()->form();
-        const PsoSettings before = doc->project().gait.ik.pso;
-        const int undoSteps = doc->undoStack()->count();
+        const PsoSettings before = doc.model->project().gait.ik.pso;
+        const int undoSteps = doc.model->undoStack()->count();
         const auto wheel = [](QWidget* target) {
             const QPointF at(target->width() / 2.0, target->height() / 2.0);
             QWheelEvent e(at, target->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
@@ -326,8 +326,8 @@ private Q_SLOTS:
             QVERIFY(box && !box->hasFocus());
             wheel(box);
         }
-        QVERIFY(doc->project().gait.ik.pso == before);
-        QCOMPARE(doc->undoStack()->count(), undoSteps);
+        QVERIFY(doc.model->project().gait.ik.pso == before);
+        QCOMPARE(doc.model->undoStack()->count(), undoSteps);
         QVERIFY2(form->message().isEmpty(), qPrintable(form->message()));  // nor a refused one (a time below 0)
         // With the focus, the box takes the wheel: c1 one step down.
         w.activateWindow();
@@ -336,7 +336,7 @@ private Q_SLOTS:
         c1->setFocus();
         QTRY_VERIFY(c1->hasFocus());
         wheel(c1);
-        QCOMPARE(doc->project().gait.ik.pso.c1, before.c1 - c1->singleStep());
+        QCOMPARE(doc.model->project().gait.ik.pso.c1, before.c1 - c1->singleStep());
         QVERIFY(settle(doc));
     }
 
@@ -344,23 +344,23 @@ private Q_SLOTS:
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        doc->setIkChain(IkChain::FreeArm);  // the paper's Fig. 5: the teaching view of eq. 9-10
+        doc.ik->setChain(IkChain::FreeArm);  // the paper's Fig. 5: the teaching view of eq. 9-10
         QVERIFY(settle(doc));
-        QSignalSpy snaps(doc, &Document::snapshotChanged);
-        doc->startStepping();
-        QTRY_VERIFY_WITH_TIMEOUT(doc->snapshot() && doc->snapshot()->iteration == 0 && snaps.size() >= 1, 5000);
+        QSignalSpy snaps(doc.ik, &IkController::snapshotChanged);
+        doc.ik->startStepping();
+        QTRY_VERIFY_WITH_TIMEOUT(doc.ik->snapshot() && doc.ik->snapshot()->iteration == 0 && snaps.size() >= 1, 5000);
         for (int k = 1; k <= 3; ++k) {
-            const Eigen::MatrixXd before = doc->snapshot()->positions;
-            doc->step();
-            QTRY_VERIFY_WITH_TIMEOUT(doc->snapshot()->iteration == k, 5000);
-            QVERIFY(doc->snapshot()->positions != before);
+            const Eigen::MatrixXd before = doc.ik->snapshot()->positions;
+            doc.ik->step();
+            QTRY_VERIFY_WITH_TIMEOUT(doc.ik->snapshot()->iteration == k, 5000);
+            QVERIFY(doc.ik->snapshot()->positions != before);
             QVERIFY(w.statusLine()->text().contains(QStringLiteral("iteration %1").arg(k)));
         }
-        doc->run();
+        doc.ik->run();
         QVERIFY(settle(doc));
-        QVERIFY(doc->ikResult()->converged());
+        QVERIFY(doc.ik->result()->converged());
     }
 
     void saveOpenExportAndABrokenFile()
@@ -368,22 +368,22 @@ private Q_SLOTS:
         QTemporaryDir dir;
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        Project p = doc->project();
+        Project p = doc.model->project();
         p.gait.steps = 3;
         p.gait.ik.pso.seed = 11;
         p.robot.biped.thigh.length = 0.08;
-        doc->editProject(p, QStringLiteral("test edit"));
+        doc.model->editProject(p, QStringLiteral("test edit"));
         QVERIFY(settle(doc));
         QVERIFY(w.windowTitle().contains(u'*') || w.isWindowModified());
         const QString path = dir.filePath(QStringLiteral("mine.json"));
         QVERIFY(w.saveTo(path));
-        QVERIFY(!doc->isModified());
+        QVERIFY(!doc.model->isModified());
         QVERIFY(!w.isWindowModified());
         // Export: the same bytes as the CLI's file for the same project (time fields aside).
         const QString mine = dir.filePath(QStringLiteral("mine.csv")), cli = dir.filePath(QStringLiteral("cli.csv"));
-        QCOMPARE(doc->exportGait(mine), QString());
+        QCOMPARE(doc.walk->exportGait(mine), QString());
         QProcess run;
         run.start(QStringLiteral(GAITSWARM_CLI),
                   {QStringLiteral("gait"), QStringLiteral("--project"), path, QStringLiteral("--out"), cli});
@@ -395,8 +395,8 @@ private Q_SLOTS:
         // Open reproduces the project.
         MainWindow other(false);
         QVERIFY(other.openFile(path, false));
-        QVERIFY(other.document()->project() == doc->project());
-        QVERIFY(!other.document()->isModified());
+        QVERIFY(other.model()->project() == doc.model->project());
+        QVERIFY(!other.model()->isModified());
         QVERIFY(other.windowTitle().contains(QLatin1String("GaitSwarm")));
         // A broken file: the message names the file and the field, and the open project is untouched.
         const QString broken = dir.filePath(QStringLiteral("broken.json"));
@@ -404,48 +404,49 @@ private Q_SLOTS:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(R"({"format":"gaitswarm-project","version":1,"robot":"default","gait":{"rate":900}})");
         f.close();
-        const Project kept = other.document()->project();
-        const QString e = other.document()->open(broken);
+        const Project kept = other.model()->project();
+        const QString e = other.model()->open(broken);
         QVERIFY2(e.contains(broken + QStringLiteral(": gait.rate = 900: must lie in [50, 200] Hz")), qPrintable(e));
-        QVERIFY(other.document()->project() == kept);
-        QCOMPARE(other.document()->filePath(), path);
+        QVERIFY(other.model()->project() == kept);
+        QCOMPARE(other.model()->filePath(), path);
     }
 
     void tryInPhysics()
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        QSignalSpy done(doc, &Document::simulationFinished);
-        doc->setMode(DesignMode::Gait);
-        doc->simulate();  // off the UI thread
-        QVERIFY(doc->simulating());
+        QSignalSpy done(doc.walk, &WalkController::simulationFinished);
+        doc.model->setMode(DesignMode::Gait);
+        doc.walk->simulate();  // off the UI thread
+        QVERIFY(doc.walk->simulating());
         QVERIFY(done.wait(60000));
-        QVERIFY(doc->simulation());
-        QCOMPARE(doc->simulation()->frames.size(), doc->gait()->frames.size());
+        QVERIFY(doc.walk->simulation());
+        QCOMPARE(doc.walk->simulation()->frames.size(), doc.walk->gait()->frames.size());
         QVERIFY2(w.physicsReport().contains(QLatin1String("walked: stayed up to the end")),
                  qPrintable(w.physicsReport()));
         // The torque plot holds each joint's simulated torques, frame by frame, and the stall lines.
         auto* torques = w.findChild<TorquePlot*>();
         QVERIFY(torques);
         QCOMPARE(torques->customPlot()->graphCount(), 8);
-        QCOMPARE(torques->customPlot()->graph(1)->data()->size(), int(doc->simulation()->frames.size()));
-        QCOMPARE(torques->customPlot()->graph(1)->data()->at(100)->value, doc->simulation()->frames[100].torques[1]);
+        QCOMPARE(torques->customPlot()->graph(1)->data()->size(), int(doc.walk->simulation()->frames.size()));
+        QCOMPARE(torques->customPlot()->graph(1)->data()->at(100)->value,
+                 doc.walk->simulation()->frames[100].torques[1]);
         if (const QByteArray dir = qgetenv("GAITSWARM_DESIGNER_IMAGES"); !dir.isEmpty())
             QVERIFY(
                 torques->customPlot()->savePng(QString::fromLocal8Bit(dir) + QStringLiteral("/torques.png"), 700, 300));
         // A new walk makes the old simulation stale: it is dropped, never shown against the wrong plan.
-        Project p = doc->project();
+        Project p = doc.model->project();
         p.gait.stepLength = 0.03;
-        doc->editProject(p, QStringLiteral("shorter steps"));
+        doc.model->editProject(p, QStringLiteral("shorter steps"));
         QVERIFY(settle(doc));
-        QVERIFY(!doc->simulation());
+        QVERIFY(!doc.walk->simulation());
         // Cancellable: a cancelled run is shown as cancelled, never as a result (tst_provenance holds runs in flight).
-        doc->simulate();
-        doc->cancelSimulation();
-        QTRY_VERIFY_WITH_TIMEOUT(!doc->simulating(), 10000);
-        QVERIFY(!doc->simulation());
+        doc.walk->simulate();
+        doc.walk->cancelSimulation();
+        QTRY_VERIFY_WITH_TIMEOUT(!doc.walk->simulating(), 10000);
+        QVERIFY(!doc.walk->simulation());
         QVERIFY2(w.physicsReport().contains(QLatin1String("cancelled")), qPrintable(w.physicsReport()));
     }
 

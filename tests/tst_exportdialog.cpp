@@ -89,8 +89,8 @@ private Q_SLOTS:
         QVERIFY(w.menuBar()->actions().front()->menu()->actions().contains(a));  // in the File menu
         // Triggered once the walk exists: the dialog, on the document's walk.
         w.show();
-        w.document()->setMode(DesignMode::Gait);
-        QTRY_VERIFY_WITH_TIMEOUT(w.document()->gait().has_value(), 20000);
+        w.model()->setMode(DesignMode::Gait);
+        QTRY_VERIFY_WITH_TIMEOUT(w.walk()->gait().has_value(), 20000);
         bool seen = false;
         ExportResult result;
         QString protocol;

@@ -2,12 +2,12 @@
 // tab label elided, the walk's plot panels at their least height, reports as tables with the verdict first, nothing
 // of one mode drawn in the other, the joint table showing the chain's joints, View > Reset layout.
 
-#include "document.h"
 #include "gaitplots.h"
 #include "jointlimitsmodel.h"
 #include "mainwindow.h"
 #include "qcustomplotinclude.h"
 #include "reporttable.h"
+#include "support/designerparts.h"
 #include "timeline.h"
 
 #include <QApplication>
@@ -23,13 +23,13 @@ using namespace gs;
 
 namespace {
 
-bool settle(Document* doc, int ms = 30000)
+bool settle(const DesignerParts& doc, int ms = 30000)
 {
     QElapsedTimer t;
     t.start();
     while (t.elapsed() < ms) {
         QApplication::processEvents(QEventLoop::AllEvents, 10);
-        if (!doc->solving() && !doc->generating() && !doc->simulating())
+        if (!doc.ik->solving() && !doc.walk->generating() && !doc.walk->simulating())
             return true;
     }
     return false;
@@ -73,10 +73,10 @@ private Q_SLOTS:
         w.resize(size);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         if (gait)
-            doc->setMode(DesignMode::Gait);
+            doc.model->setMode(DesignMode::Gait);
         QVERIFY(settle(doc));
         letLayoutSettle();
         QCOMPARE(w.size(), size);
@@ -109,6 +109,17 @@ private Q_SLOTS:
             QVERIFY2(dockShown(w, name) == gait, name);
         QCOMPARE(w.timeline()->isVisible(), gait);
         QCOMPARE(w.findChild<QToolBar*>(QStringLiteral("ikBar"))->isVisible(), !gait);
+        QCOMPARE(w.findChild<QToolBar*>(QStringLiteral("walkBar"))->isVisible(), gait);
+        // Every tool bar shown whole: no action behind the overflow button (»).
+        for (QToolBar* bar : w.findChildren<QToolBar*>()) {
+            if (!bar->isVisible())
+                continue;
+            for (QAction* a : bar->actions())
+                if (a->isVisible() && !a->isSeparator())
+                    QVERIFY2(bar->widgetForAction(a) && bar->widgetForAction(a)->isVisible(),
+                             qPrintable(QStringLiteral("%1: \"%2\" behind the overflow button")
+                                            .arg(bar->windowTitle(), a->text())));
+        }
         if (!gait)
             return;
         // Each plot panel at least 90 px high (the panels scroll when they do not all fit).
@@ -126,18 +137,18 @@ private Q_SLOTS:
         MainWindow w(false);
         w.resize(1366, 768);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        doc->setMode(DesignMode::Gait);
+        doc.model->setMode(DesignMode::Gait);
         QVERIFY(settle(doc));
         letLayoutSettle();
         ReportTable* t = w.physicsTable();
         QVERIFY(t->item(0, 1)->text().contains(QLatin1String("Try in physics")));  // a message, the whole width
         QVERIFY(t->isColumnHidden(0));
         QVERIFY(t->rowHeight(0) >= t->fontMetrics().height());
-        doc->simulate();
+        doc.walk->simulate();
         QVERIFY(settle(doc, 60000));
-        QVERIFY(doc->simulation());
+        QVERIFY(doc.walk->simulation());
         letLayoutSettle();
         QVERIFY(t->isVisible());
         QVERIFY(!t->isColumnHidden(0));
@@ -148,7 +159,7 @@ private Q_SLOTS:
         QVERIFY(t->columnViewportPosition(1) + t->columnWidth(1) <= t->viewport()->width());
         // Back in the playground: no ghost of the physics run over it.
         QVERIFY(w.view()->hasGhost());
-        doc->setMode(DesignMode::Ik);
+        doc.model->setMode(DesignMode::Ik);
         QVERIFY(!w.view()->hasGhost());
     }
 
@@ -157,7 +168,7 @@ private Q_SLOTS:
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         JointLimitsModel* m = w.jointLimits();
         const auto names = [m] {
@@ -167,16 +178,16 @@ private Q_SLOTS:
             return n;
         };
         QCOMPARE(names(), QStringList({"hip", "knee", "ankle"}));
-        doc->setIkChain(IkChain::FreeArm);
+        doc.ik->setChain(IkChain::FreeArm);
         QCOMPARE(names(), QStringList({"shoulder", "elbow"}));
         QCOMPARE(m->data(m->index(0, JointLimitsModel::MaxDeg), Qt::EditRole).toDouble(), 180.0);
         QVERIFY(!(m->flags(m->index(0, JointLimitsModel::MaxDeg)) & Qt::ItemIsEditable));  // not the robot's
-        doc->setIkChain(IkChain::SwingLeg);
+        doc.ik->setChain(IkChain::SwingLeg);
         QCOMPARE(names(), QStringList({"hip", "knee"}));
         QVERIFY(m->setData(m->index(1, JointLimitsModel::MinDeg), -120.0));  // the robot's knee, which it uses
         QVERIFY(settle(doc));
-        QVERIFY(std::abs(doc->project().robot.biped.knee.minRad - (-120.0 * M_PI / 180)) < 1e-12);
-        doc->setMode(DesignMode::Gait);  // the walk's robot: all its joints
+        QVERIFY(std::abs(doc.model->project().robot.biped.knee.minRad - (-120.0 * M_PI / 180)) < 1e-12);
+        doc.model->setMode(DesignMode::Gait);  // the walk's robot: all its joints
         QCOMPARE(names(), QStringList({"hip", "knee", "ankle"}));
     }
 
@@ -186,18 +197,18 @@ private Q_SLOTS:
         MainWindow w(false);
         w.resize(1366, 768);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        doc->setMode(DesignMode::Gait);
+        doc.model->setMode(DesignMode::Gait);
         letLayoutSettle();
         w.findChild<QDockWidget*>(QStringLiteral("qualityDock"))->close();
         QVERIFY(!dockShown(w, "qualityDock"));
-        doc->setMode(DesignMode::Ik);
+        doc.model->setMode(DesignMode::Ik);
         letLayoutSettle();
         QVERIFY(dockShown(w, "psoDock"));
         for (const char* name : {"gaitDock", "plotsDock", "physicsDock", "keyframesDock"})
             QVERIFY2(!dockShown(w, name), name);  // the walk's docks do not follow into the playground
-        doc->setMode(DesignMode::Gait);
+        doc.model->setMode(DesignMode::Gait);
         letLayoutSettle();
         QVERIFY(!dockShown(w, "qualityDock"));  // as the user left it
         QVERIFY(dockShown(w, "plotsDock"));

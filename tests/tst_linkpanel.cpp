@@ -1,7 +1,7 @@
 // The designer's robot panel on a real pseudo-terminal: connect, play the walk, the emergency stop, live mode.
 
-#include "document.h"
 #include "robotlinkpanel.h"
+#include "support/designerparts.h"
 #include "support/fakeservo.h"
 #include "support/pty.h"
 
@@ -37,9 +37,10 @@ std::vector<std::vector<double>> lines(const QByteArray& bytes)
     return out;
 }
 
-bool settle(Document* doc)
+bool settle(const DesignerParts& doc)
 {
-    return QTest::qWaitFor([&] { return !doc->solving() && !doc->generating() && doc->gait().has_value(); }, 20000);
+    return QTest::qWaitFor(
+        [&] { return !doc.ik->solving() && !doc.walk->generating() && doc.walk->gait().has_value(); }, 20000);
 }
 
 /// The AX-12 counts of pose q through the robot's calibration (the formula retyped: (offset + direction x q) x
@@ -94,10 +95,10 @@ private Q_SLOTS:
     {
         test::Pty pty;
         QVERIFY(pty.ok());
-        Document doc;
-        doc.regenerate();
-        QVERIFY(settle(&doc));
-        RobotLinkPanel panel(&doc);
+        DesignerSession doc;
+        doc.walk->regenerate();
+        QVERIFY(settle(doc));
+        RobotLinkPanel panel(doc.walk);
         panel.show();
         panel.port()->setCurrentText(pty.slavePath());
         panel.protocol()->setCurrentText(QStringLiteral("text"));
@@ -106,7 +107,7 @@ private Q_SLOTS:
         QVERIFY(panel.playButton()->isEnabled());
         QTest::mouseClick(panel.playButton(), Qt::LeftButton);
         // Read until the robot has had about half of the walk, then press the big red button.
-        const std::vector<GaitFrame>& frames = doc.gait()->frames;
+        const std::vector<GaitFrame>& frames = doc.walk->gait()->frames;
         QByteArray got;
         QElapsedTimer t;
         t.start();
@@ -157,15 +158,15 @@ private Q_SLOTS:
     {
         // The built-in robot's AX-12s on a pty; Disconnect while the walk plays: the robot is brought to the exit
         // pose (the walk's first frame), the port closes, and torque is never cut (no Torque Enable 0 on the wire).
-        Document doc;
-        doc.regenerate();
-        QVERIFY(settle(&doc));
-        const RobotDescription robot = doc.project().robot;
+        DesignerSession doc;
+        doc.walk->regenerate();
+        QVERIFY(settle(doc));
+        const RobotDescription robot = doc.model->project().robot;
         test::Pty pty;
         test::FakeServo fake(pty, LinkProtocol::Dxl1);
-        standAt(fake, robot, doc.gait()->frames.front().angles);
+        standAt(fake, robot, doc.walk->gait()->frames.front().angles);
         fake.start();
-        RobotLinkPanel panel(&doc);
+        RobotLinkPanel panel(doc.walk);
         panel.show();
         panel.port()->setCurrentText(pty.slavePath());
         panel.protocol()->setCurrentText(QStringLiteral("dxl1"));
@@ -185,7 +186,7 @@ private Q_SLOTS:
         // The last Sync Write (FF FF FE LEN 83 1E 02, then ID lo hi per servo) is the exit pose.
         const qsizetype last = all.lastIndexOf(QByteArray::fromHex("FFFFFE"));
         QVERIFY(last >= 0 && quint8(all[last + 4]) == 0x83);
-        const Eigen::VectorXd& exit = doc.gait()->frames.front().angles;
+        const Eigen::VectorXd& exit = doc.walk->gait()->frames.front().angles;
         for (int i = 0; i < 6; ++i) {
             const ServoCalibration& c = robot.calibration[size_t(i)];
             const int counts = quint8(all[last + 7 + 3 * i + 1]) | (quint8(all[last + 7 + 3 * i + 2]) << 8);
@@ -198,11 +199,11 @@ private Q_SLOTS:
     void closingTheWindowWhileStreamingAsksAndStopsNormally()
     {
         test::Pty pty;
-        Document doc;
-        doc.regenerate();
-        QVERIFY(settle(&doc));
+        DesignerSession doc;
+        doc.walk->regenerate();
+        QVERIFY(settle(doc));
         Host host;
-        auto* panel = new RobotLinkPanel(&doc, &host);
+        auto* panel = new RobotLinkPanel(doc.walk, &host);
         host.panel = panel;
         host.show();
         panel->port()->setCurrentText(pty.slavePath());
@@ -237,7 +238,7 @@ private Q_SLOTS:
         // The last line the robot got is the exit pose: the walk's first frame.
         const std::vector<std::vector<double>> received = lines(got);
         QVERIFY(!received.empty());
-        const Eigen::VectorXd& exit = doc.gait()->frames.front().angles;
+        const Eigen::VectorXd& exit = doc.walk->gait()->frames.front().angles;
         for (int j = 0; j < 6; ++j)
             QVERIFY(std::abs(received.back()[size_t(j) + 1] - exit[j] * 180 / M_PI) < 2e-3);
     }
@@ -245,16 +246,16 @@ private Q_SLOTS:
     void aFlaggedWalkPlaysOnlyWhenConfirmed()
     {
         // The flagged walk (0.1 s steps of 0.5 m, 0.2 m lift): most frames neither converge nor stay stable.
-        Document doc;
-        Project project = doc.project();
+        DesignerSession doc;
+        Project project = doc.model->project();
         project.gait.period = 0.1;
         project.gait.stepLength = 0.5;
         project.gait.liftHeight = 0.2;
-        doc.setProject(project);
-        QVERIFY(settle(&doc));
-        QVERIFY(!doc.gait()->quality.ok());
+        doc.model->setProject(project);
+        QVERIFY(settle(doc));
+        QVERIFY(!doc.walk->gait()->quality.ok());
         test::Pty pty;
-        RobotLinkPanel panel(&doc);
+        RobotLinkPanel panel(doc.walk);
         panel.show();
         panel.port()->setCurrentText(pty.slavePath());
         panel.protocol()->setCurrentText(QStringLiteral("text"));
@@ -279,8 +280,8 @@ private Q_SLOTS:
 
     void aPortThatDoesNotExistIsLoggedNotShownAsADialog()
     {
-        Document doc;
-        RobotLinkPanel panel(&doc);
+        DesignerSession doc;
+        RobotLinkPanel panel(doc.walk);
         panel.port()->setCurrentText(QStringLiteral("/dev/no-such-port"));
         QTest::mouseClick(panel.connectButton(), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(panel.log()->toPlainText().contains(QLatin1String("error")), 5000);

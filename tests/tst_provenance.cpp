@@ -3,9 +3,9 @@
 // shows must be of the current robot, walk and IK problem; a cancelled or superseded physics run is never shown as
 // a result. Ends with 200 random edits, drags, cancels and physics runs interleaved.
 
-#include "document.h"
 #include "kinematics/modelfactory.h"
 #include "mainwindow.h"
+#include "support/designerparts.h"
 #include "timeline.h"
 
 #include <QApplication>
@@ -21,11 +21,11 @@ using namespace gs;
 namespace {
 
 /// Waits until nothing is pending or running in any lane and everything posted has been processed.
-bool settle(Document* doc, int ms = 30000)
+bool settle(const DesignerParts& doc, int ms = 30000)
 {
     const auto idle = [doc] {
-        return !doc->solving() && !doc->generating() && !doc->simulating() && !doc->solveJobs().busy() &&
-               !doc->gaitJobs().busy() && !doc->simJobs().busy();
+        return !doc.ik->solving() && !doc.walk->generating() && !doc.walk->simulating() &&
+               !doc.ik->solveJobs().busy() && !doc.walk->gaitJobs().busy() && !doc.walk->simJobs().busy();
     };
     QElapsedTimer t;
     t.start();
@@ -68,42 +68,42 @@ private Q_SLOTS:
         QFETCH(QString, meanwhile);
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        doc->setMode(DesignMode::Gait);
-        Project p = doc->project();
+        doc.model->setMode(DesignMode::Gait);
+        Project p = doc.model->project();
         p.gait.steps = 6;
-        doc->editProject(p, QStringLiteral("six steps"));
+        doc.model->editProject(p, QStringLiteral("six steps"));
         QVERIFY(settle(doc));
         auto gate = std::make_shared<StepGate>();
-        doc->simJobs().setResultGate(gate);
-        doc->simulate();
-        QVERIFY(doc->simulating());
+        doc.walk->simJobs().setResultGate(gate);
+        doc.walk->simulate();
+        QVERIFY(doc.walk->simulating());
         if (meanwhile == QLatin1String("edit")) {
             p.gait.stepLength = 0.03;
-            doc->editProject(p, QStringLiteral("shorter steps"));
+            doc.model->editProject(p, QStringLiteral("shorter steps"));
         } else {
-            doc->undoStack()->undo();
+            doc.model->undoStack()->undo();
             if (meanwhile.contains(QLatin1String("redo")))
-                doc->undoStack()->redo();  // the same project as simulated, but a newer walk revision
+                doc.model->undoStack()->redo();  // the same project as simulated, but a newer walk revision
         }
         gate->setFree(true);  // the old run delivers now, after the change
         QVERIFY(settle(doc));
-        QVERIFY(!doc->simulation());
-        QCOMPARE(doc->simulationRevision(), quint64(0));
+        QVERIFY(!doc.walk->simulation());
+        QCOMPARE(doc.walk->simulationRevision(), quint64(0));
         QVERIFY(!w.view()->hasGhost());
         QVERIFY(w.timeline()->departedFrames().empty());
         QVERIFY2(w.physicsReport().contains(QLatin1String("walk changed")), qPrintable(w.physicsReport()));
         QVERIFY2(!w.physicsReport().contains(QLatin1String("walked")), qPrintable(w.physicsReport()));
         // A run of the walk as it is now is shown, and it is of this walk.
-        doc->simJobs().setResultGate(nullptr);
-        doc->simulate();
+        doc.walk->simJobs().setResultGate(nullptr);
+        doc.walk->simulate();
         QVERIFY(settle(doc));
-        QVERIFY(doc->simulation());
-        QCOMPARE(doc->simulationRevision(), doc->revision().walk);
-        QVERIFY(doc->simulation()->robot == doc->project().robot);
-        QCOMPARE(doc->simulation()->frames.size(), doc->gait()->frames.size());
-        QCOMPARE(doc->gait()->parameters.steps, meanwhile == QLatin1String("undo") ? 4 : 6);
+        QVERIFY(doc.walk->simulation());
+        QCOMPARE(doc.walk->simulationRevision(), doc.model->revision().walk);
+        QVERIFY(doc.walk->simulation()->robot == doc.model->project().robot);
+        QCOMPARE(doc.walk->simulation()->frames.size(), doc.walk->gait()->frames.size());
+        QCOMPARE(doc.walk->gait()->parameters.steps, meanwhile == QLatin1String("undo") ? 4 : 6);
         QVERIFY(w.view()->hasGhost());
     }
 
@@ -119,22 +119,23 @@ private Q_SLOTS:
         QFETCH(bool, escape);
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        doc->setMode(DesignMode::Gait);
+        doc.model->setMode(DesignMode::Gait);
         auto gate = std::make_shared<StepGate>();
-        doc->simJobs().setResultGate(gate);
-        QSignalSpy finished(doc, &Document::simulationFinished);
-        doc->simulate();
+        doc.walk->simJobs().setResultGate(gate);
+        QSignalSpy finished(doc.walk, &WalkController::simulationFinished);
+        doc.walk->simulate();
         if (escape)  // the key, as a user presses it, in the gait designer (where the playground's tool bar is hidden)
             QTest::keyClick(&w, Qt::Key_Escape);
         else
-            doc->cancelSimulation();
+            doc.walk->cancelSimulation();
         gate->setFree(true);
         QVERIFY(settle(doc));
         QVERIFY(!finished.isEmpty());
-        QVERIFY(!doc->simulation());
-        QVERIFY2(doc->simulationError().contains(QLatin1String("cancelled")), qPrintable(doc->simulationError()));
+        QVERIFY(!doc.walk->simulation());
+        QVERIFY2(doc.walk->simulationError().contains(QLatin1String("cancelled")),
+                 qPrintable(doc.walk->simulationError()));
         QVERIFY2(w.physicsReport().contains(QLatin1String("cancelled")), qPrintable(w.physicsReport()));
         QVERIFY(!w.physicsReport().contains(QLatin1String("walked")));
         QVERIFY(!w.view()->hasGhost());
@@ -145,20 +146,20 @@ private Q_SLOTS:
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         auto gate = std::make_shared<StepGate>();
-        doc->solveJobs().setResultGate(gate);
-        doc->setIkTarget({0.06, 0.03});  // a live solve, held in flight
-        QVERIFY(doc->solving());
+        doc.ik->solveJobs().setResultGate(gate);
+        doc.ik->setTarget({0.06, 0.03});  // a live solve, held in flight
+        QVERIFY(doc.ik->solving());
         const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.2, -0.5, 0.3, 0.3, -0.6, 0.3).finished();
-        doc->adoptPose(q);
+        doc.ik->adoptPose(q);
         gate->setFree(true);
         QVERIFY(settle(doc));
-        QVERIFY(doc->ikResult());
-        QCOMPARE(doc->ikResult()->angles, q);  // exactly the captured pose
-        QVERIFY((doc->ikTarget() - swingFoot(doc->project().robot, q)).norm() < 1e-12);
-        QCOMPARE(doc->ikResultRevision(), doc->revision().ikModel);
+        QVERIFY(doc.ik->result());
+        QCOMPARE(doc.ik->result()->angles, q);  // exactly the captured pose
+        QVERIFY((doc.ik->target() - swingFoot(doc.model->project().robot, q)).norm() < 1e-12);
+        QCOMPARE(doc.ik->resultRevision(), doc.ik->problemRevision());
     }
 
     /// A robot edit in gait mode, or with Live off, supersedes the IK solve in flight; back in the playground (or
@@ -174,30 +175,30 @@ private Q_SLOTS:
         QFETCH(bool, gaitMode);
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         auto gate = std::make_shared<StepGate>();
-        doc->solveJobs().setResultGate(gate);
-        doc->solve();
+        doc.ik->solveJobs().setResultGate(gate);
+        doc.ik->solve();
         if (gaitMode)
-            doc->setMode(DesignMode::Gait);
+            doc.model->setMode(DesignMode::Gait);
         else
-            doc->setLiveSolve(false);
-        Project p = doc->project();
+            doc.ik->setLiveSolve(false);
+        Project p = doc.model->project();
         p.robot.biped.thigh.length = 0.09;
         QVERIFY(p.gait.validateFor(p.robot).empty());
-        doc->editProject(p, QStringLiteral("a longer thigh"));
+        doc.model->editProject(p, QStringLiteral("a longer thigh"));
         gate->setFree(true);  // the old robot's solve lands now
         QVERIFY(settle(doc));
-        QVERIFY(!doc->ikResult());  // not accepted: it was solved for a thigh that is no longer there
+        QVERIFY(!doc.ik->result());  // not accepted: it was solved for a thigh that is no longer there
         if (gaitMode)
-            doc->setMode(DesignMode::Ik);  // which re-solves, since no result of this robot exists
+            doc.model->setMode(DesignMode::Ik);  // which re-solves, since no result of this robot exists
         else
-            doc->solve();
+            doc.ik->solve();
         QVERIFY(settle(doc));
-        QVERIFY(doc->ikResult() && doc->ikResult()->converged());
-        QCOMPARE(doc->ikResultRevision(), doc->revision().ikModel);
-        QVERIFY((swingFoot(p.robot, doc->ikResult()->angles) - doc->ikTarget()).norm() <= 1e-6);
+        QVERIFY(doc.ik->result() && doc.ik->result()->converged());
+        QCOMPARE(doc.ik->resultRevision(), doc.ik->problemRevision());
+        QVERIFY((swingFoot(p.robot, doc.ik->result()->angles) - doc.ik->target()).norm() <= 1e-6);
     }
 
     /// Only what the IK playground solves re-solves it: a walk-only edit (and its undo) leaves it alone.
@@ -205,23 +206,23 @@ private Q_SLOTS:
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        const Eigen::VectorXd before = doc->ikResult()->angles;
-        QSignalSpy solves(doc, &Document::solveStarted);
-        QSignalSpy walks(doc, &Document::gaitStarted);
-        Project p = doc->project();
+        const Eigen::VectorXd before = doc.ik->result()->angles;
+        QSignalSpy solves(doc.ik, &IkController::solveStarted);
+        QSignalSpy walks(doc.walk, &WalkController::gaitStarted);
+        Project p = doc.model->project();
         p.gait.period = 0.6;
-        doc->editProject(p, QStringLiteral("gait.period"));
+        doc.model->editProject(p, QStringLiteral("gait.period"));
         QVERIFY(settle(doc));
-        doc->undoStack()->undo();
+        doc.model->undoStack()->undo();
         QVERIFY(settle(doc));
         QCOMPARE(solves.size(), 0);
         QCOMPARE(walks.size(), 2);  // the walk did follow both
-        QCOMPARE(doc->ikResult()->angles, before);
-        p = doc->project();
+        QCOMPARE(doc.ik->result()->angles, before);
+        p = doc.model->project();
         p.gait.torsoPitch = 0.05;  // part of the playground's goal (as every frame of a walk is posed)
-        doc->editProject(p, QStringLiteral("gait.torso_pitch"));
+        doc.model->editProject(p, QStringLiteral("gait.torso_pitch"));
         QVERIFY(settle(doc));
         QCOMPARE(solves.size(), 1);
     }
@@ -233,73 +234,74 @@ private Q_SLOTS:
     {
         MainWindow w(false);
         w.show();
-        Document* doc = w.document();
+        const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
         std::mt19937 rng(19);
         const auto uniform = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
         int sims = 0, shown = 0, results = 0;
         for (int i = 0; i < 200; ++i) {
-            Project p = doc->project();
+            Project p = doc.model->project();
             int wait = int(rng() % 6);  // ms: some results land, some stay in flight
             switch (rng() % 15) {
             case 0: p.gait.stepLength = uniform(0.02, 0.05); break;
             case 1: p.gait.period = uniform(0.6, 1.0); break;
             case 2: p.robot.biped.thigh.length = uniform(0.065, 0.09); break;
             case 3: {  // a drag: a few live moves, then the one undo step
-                const Eigen::Vector2d from = doc->ikTarget();
+                const Eigen::Vector2d from = doc.ik->target();
                 Eigen::Vector2d to = from;
                 for (int k = 0; k < 4; ++k) {
                     to = {uniform(-0.04, 0.07), uniform(0.0, 0.05)};
-                    doc->setIkTarget(to);
+                    doc.ik->setTarget(to);
                     QApplication::processEvents();
                 }
-                doc->moveIkTarget(from, to);
+                doc.ik->moveTarget(from, to);
                 break;
             }
             case 4:
             case 11:
             case 12:
-                doc->simulate();
+                doc.walk->simulate();
                 ++sims;
                 wait = int(rng() % 120);  // long enough, at times, for the run to finish
                 break;
-            case 5: (rng() % 2 ? doc->cancel() : doc->cancelSimulation()); break;
-            case 6: doc->undoStack()->undo(); break;
-            case 7: doc->undoStack()->redo(); break;
-            case 8: doc->setMode(doc->mode() == DesignMode::Ik ? DesignMode::Gait : DesignMode::Ik); break;
-            case 9: doc->setLiveSolve(!doc->liveSolve()); break;
-            case 10: doc->setIkChain(IkChain(rng() % 3)); break;
+            case 5: (rng() % 2 ? doc.cancel() : doc.walk->cancelSimulation()); break;
+            case 6: doc.model->undoStack()->undo(); break;
+            case 7: doc.model->undoStack()->redo(); break;
+            case 8: doc.model->setMode(doc.model->mode() == DesignMode::Ik ? DesignMode::Gait : DesignMode::Ik); break;
+            case 9: doc.ik->setLiveSolve(!doc.ik->liveSolve()); break;
+            case 10: doc.ik->setChain(IkChain(rng() % 3)); break;
             default: break;  // nothing new: what is in flight lands
             }
-            if (!(p == doc->project()) && p.gait.validateFor(p.robot).empty())
-                doc->editProject(p, QStringLiteral("random edit %1").arg(i));
+            if (!(p == doc.model->project()) && p.gait.validateFor(p.robot).empty())
+                doc.model->editProject(p, QStringLiteral("random edit %1").arg(i));
             QTest::qWait(wait);
             const QString at = QStringLiteral("step %1").arg(i);
-            if (doc->ikResult()) {
-                QVERIFY2(doc->ikResultRevision() == doc->revision().ikModel, qPrintable(at));
-                QVERIFY2(doc->ikResult()->angles.size() == doc->ikModel()->dof(), qPrintable(at));
+            if (doc.ik->result()) {
+                QVERIFY2(doc.ik->resultRevision() == doc.ik->problemRevision(), qPrintable(at));
+                QVERIFY2(doc.ik->result()->angles.size() == doc.ik->model()->dof(), qPrintable(at));
             }
-            if (doc->ikResult())
+            if (doc.ik->result())
                 ++results;
-            if (doc->simulation()) {
+            if (doc.walk->simulation()) {
                 ++shown;
-                QVERIFY2(doc->simulationRevision() == doc->revision().walk, qPrintable(at));
-                QVERIFY2(doc->simulation()->robot == doc->project().robot, qPrintable(at));
+                QVERIFY2(doc.walk->simulationRevision() == doc.model->revision().walk, qPrintable(at));
+                QVERIFY2(doc.walk->simulation()->robot == doc.model->project().robot, qPrintable(at));
             }
-            if (doc->mode() == DesignMode::Ik)
+            if (doc.model->mode() == DesignMode::Ik)
                 QVERIFY2(!w.view()->hasGhost(), qPrintable(at));
             if (i % 20 == 19) {  // now and then a run left to finish: it is shown, and it is of this walk
                 QVERIFY(settle(doc));
-                if (doc->gait() && doc->gait()->cancelled) {  // Esc stopped the walk itself: it is not simulated
-                    doc->regenerate();
+                if (doc.walk->gait() &&
+                    doc.walk->gait()->cancelled) {  // Esc stopped the walk itself: it is not simulated
+                    doc.walk->regenerate();
                     QVERIFY(settle(doc));
                 }
-                doc->simulate();
+                doc.walk->simulate();
                 QVERIFY(settle(doc));
-                QVERIFY2(doc->simulation(), qPrintable(at + u' ' + doc->simulationError()));
-                QCOMPARE(doc->simulationRevision(), doc->revision().walk);
-                QVERIFY(doc->simulation()->robot == doc->project().robot);
-                QCOMPARE(doc->simulation()->frames.size(), doc->gait()->frames.size());
+                QVERIFY2(doc.walk->simulation(), qPrintable(at + u' ' + doc.walk->simulationError()));
+                QCOMPARE(doc.walk->simulationRevision(), doc.model->revision().walk);
+                QVERIFY(doc.walk->simulation()->robot == doc.model->project().robot);
+                QCOMPARE(doc.walk->simulation()->frames.size(), doc.walk->gait()->frames.size());
             }
         }
         qInfo("%d physics runs asked for, a run shown after %d of the 200 steps, an IK result after %d", sims, shown,
@@ -307,24 +309,24 @@ private Q_SLOTS:
         QVERIFY(sims > 20);
         QVERIFY(settle(doc));
         // Everything shown is of the project as it is now.
-        QVERIFY(doc->gait());
-        QCOMPARE(doc->gaitRevision(), doc->revision().walk);
-        QVERIFY(doc->gait()->robot == doc->project().robot);
-        QVERIFY(doc->gait()->parameters == doc->project().gait);
-        if (doc->simulation()) {
-            QCOMPARE(doc->simulation()->frames.size(), doc->gait()->frames.size());
-            QVERIFY(doc->simulation()->robot == doc->project().robot);
+        QVERIFY(doc.walk->gait());
+        QCOMPARE(doc.walk->gaitRevision(), doc.model->revision().walk);
+        QVERIFY(doc.walk->gait()->robot == doc.model->project().robot);
+        QVERIFY(doc.walk->gait()->parameters == doc.model->project().gait);
+        if (doc.walk->simulation()) {
+            QCOMPARE(doc.walk->simulation()->frames.size(), doc.walk->gait()->frames.size());
+            QVERIFY(doc.walk->simulation()->robot == doc.model->project().robot);
         } else {
             QVERIFY(!w.view()->hasGhost());
         }
-        doc->setMode(DesignMode::Ik);
-        doc->setLiveSolve(true);
-        doc->setIkChain(IkChain::RobotLeg);
-        doc->solve();
+        doc.model->setMode(DesignMode::Ik);
+        doc.ik->setLiveSolve(true);
+        doc.ik->setChain(IkChain::RobotLeg);
+        doc.ik->solve();
         QVERIFY(settle(doc));
-        QVERIFY(doc->ikResult() && doc->ikResult()->converged());
-        QCOMPARE(doc->ikResultRevision(), doc->revision().ikModel);
-        QVERIFY((swingFoot(doc->project().robot, doc->ikResult()->angles) - doc->ikTarget()).norm() <= 1e-6);
+        QVERIFY(doc.ik->result() && doc.ik->result()->converged());
+        QCOMPARE(doc.ik->resultRevision(), doc.ik->problemRevision());
+        QVERIFY((swingFoot(doc.model->project().robot, doc.ik->result()->angles) - doc.ik->target()).norm() <= 1e-6);
     }
 };
 

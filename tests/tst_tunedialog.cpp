@@ -1,7 +1,7 @@
 // Solve ▸ Tune the walk…, driven with real widgets (offscreen): start, progress, the best walk drawn, cancel keeping
 // the best so far, apply in one undo step, undo; a run of a project edited meanwhile is never applied.
 
-#include "document.h"
+#include "support/designerparts.h"
 #include "tunedialog.h"
 #include "tunewalkview.h"
 
@@ -40,8 +40,8 @@ class TuneDialogTest : public QObject {
 private Q_SLOTS:
     void startRunsAndApplyIsOneUndoStep()
     {
-        Document doc;
-        TuneDialog d(&doc);
+        DesignerSession doc;
+        TuneDialog d(doc.walk);
         d.show();
         smallRun(d, 9);
         QCOMPARE(d.settings().parameters.size(), size_t(2));
@@ -60,21 +60,21 @@ private Q_SLOTS:
         QCOMPARE(report->item(0, 0)->text(), QStringLiteral("verdict"));  // the verdict first
         QCOMPARE(report->item(0, 2)->text(), QStringLiteral("ok"));
 
-        const GaitParameters before = doc.project().gait;
-        const int steps = doc.undoStack()->count();
+        const GaitParameters before = doc.model->project().gait;
+        const int steps = doc.model->undoStack()->count();
         QVERIFY(button(d, "apply")->isEnabled());
         QTest::mouseClick(button(d, "apply"), Qt::LeftButton);
-        QCOMPARE(doc.project().gait, d.result()->tunedGait);
-        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        QCOMPARE(doc.model->project().gait, d.result()->tunedGait);
+        QCOMPARE(doc.model->undoStack()->count(), steps + 1);
         QVERIFY(!button(d, "apply")->isEnabled());  // it is the project now
-        doc.undoStack()->undo();
-        QCOMPARE(doc.project().gait, before);
+        doc.model->undoStack()->undo();
+        QCOMPARE(doc.model->project().gait, before);
     }
 
     void cancelKeepsTheBestSoFar()
     {
-        Document doc;
-        TuneDialog d(&doc);
+        DesignerSession doc;
+        TuneDialog d(doc.walk);
         d.show();
         smallRun(d, 2000);
         QSignalSpy finished(&d, &TuneDialog::runFinished);
@@ -92,18 +92,18 @@ private Q_SLOTS:
 
     void aRunOfAnEditedProjectIsNotApplied()
     {
-        Document doc;
-        TuneDialog d(&doc);
+        DesignerSession doc;
+        TuneDialog d(doc.walk);
         d.show();
         smallRun(d, 9);
         QTest::mouseClick(button(d, "start"), Qt::LeftButton);
-        Project edited = doc.project();
+        Project edited = doc.model->project();
         edited.gait.liftHeight = 0.02;  // the user edits the project while it tunes
-        doc.editProject(edited, QStringLiteral("lift"));
+        doc.model->editProject(edited, QStringLiteral("lift"));
         QTRY_VERIFY_WITH_TIMEOUT(!d.running(), 120000);
         QVERIFY(!d.result());
         QVERIFY(!button(d, "apply")->isEnabled());
-        QCOMPARE(doc.project().gait.liftHeight, 0.02);
+        QCOMPARE(doc.model->project().gait.liftHeight, 0.02);
     }
 };
 

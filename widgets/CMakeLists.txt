@@ -1,5 +1,5 @@
-# gaitswarm_widgets: the designer's reusable widgets and its document (no main()): the robot view, the parameter
-# panels, the joint-limit model, the timeline, the quality report, the plots, the robot link panel, the undo
+# gaitswarm_widgets: the designer's reusable widgets, its project model and its controllers (no main()): the robot
+# view, the parameter panels, the joint-limit model, the timeline, the quality report, the plots, the robot link panel, the undo
 # commands, the settings; and the drawing the renderer shares. Links core plus Qt's Gui and Widgets, and
 # QCustomPlot for the plots. QCustomPlotQt6's config does not find Qt itself: Widgets and PrintSupport are listed
 # here (its link interface names Qt6::PrintSupport). The tests link it.
@@ -7,7 +7,9 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets PrintSupport)
 find_package(QCustomPlotQt6 REQUIRED)
 qt_add_library(gaitswarm_widgets STATIC
     bipedpainter.h bipedpainter.cpp
-    document.h document.cpp document_walk.cpp
+    projectmodel.h projectmodel.cpp
+    ikcontroller.h ikcontroller.cpp
+    walkcontroller.h walkcontroller.cpp
     undocommands.h undocommands.cpp gesture.h
     projectfield.h projectfield.cpp
     robotview.h robotview.cpp

@@ -1,8 +1,8 @@
 #include "keyframepanel.h"
 
-#include "document.h"
 #include "fieldform.h"
 #include "gait/gaitfields.h"
+#include "walkcontroller.h"
 
 #include <QLabel>
 #include <QListWidget>
@@ -12,9 +12,10 @@
 
 namespace gs {
 
-KeyframePanel::KeyframePanel(Document* doc, QWidget* parent)
+KeyframePanel::KeyframePanel(WalkController* walk, QWidget* parent)
     : QWidget(parent)
-    , m_doc(doc)
+    , m_model(walk->projectModel())
+    , m_walk(walk)
     , m_list(new QListWidget)
     , m_form(new FieldForm)
     , m_delete(new QPushButton(tr("Delete keyframe")))
@@ -33,7 +34,7 @@ KeyframePanel::KeyframePanel(Document* doc, QWidget* parent)
     connect(m_list, &QListWidget::currentRowChanged, this, &KeyframePanel::showSelected);
     connect(m_form, &FieldForm::edited, this, &KeyframePanel::apply);
     connect(m_delete, &QPushButton::clicked, this, &KeyframePanel::removeSelected);
-    connect(doc, &Document::projectChanged, this, &KeyframePanel::refresh);
+    connect(m_model, &ProjectModel::projectChanged, this, &KeyframePanel::refresh);
     refresh();
 }
 
@@ -45,7 +46,7 @@ void KeyframePanel::refresh()
     const int keep = m_list->currentRow();
     const QSignalBlocker block(m_list);
     m_list->clear();
-    for (const SwingKeyframe& k : m_doc->project().gait.keyframes)
+    for (const SwingKeyframe& k : m_model->project().gait.keyframes)
         m_list->addItem(tr("%1, phase %2: forward %3 mm, up %4 mm")
                             .arg(k.step == SwingKeyframe::kEveryStep ? tr("every step") : tr("step %1").arg(k.step))
                             .arg(k.phase, 0, 'f', 3)
@@ -58,7 +59,7 @@ void KeyframePanel::refresh()
 void KeyframePanel::showSelected()
 {
     const int i = selected();
-    const auto& keys = m_doc->project().gait.keyframes;
+    const auto& keys = m_model->project().gait.keyframes;
     const bool any = i >= 0 && i < int(keys.size());
     m_form->setEnabled(any);
     m_delete->setEnabled(any);
@@ -67,7 +68,7 @@ void KeyframePanel::showSelected()
     const auto table = swingKeyframeFields();
     for (size_t f = 0; f < table.size(); ++f)
         m_form->setValue(int(f), table[f].fileValue(keys[size_t(i)]));
-    for (const auto& [frame, index] : m_doc->keyframeFrames())
+    for (const auto& [frame, index] : m_walk->keyframeFrames())
         if (index == i) {
             Q_EMIT frameWanted(frame);
             break;
@@ -77,7 +78,7 @@ void KeyframePanel::showSelected()
 void KeyframePanel::apply(int field, double fileValue, quint64 gesture)
 {
     const int i = selected();
-    Project p = m_doc->project();
+    Project p = m_model->project();
     if (i < 0 || i >= int(p.gait.keyframes.size()))
         return;
     const ProjectField f = keyframeField(i, field);
@@ -88,15 +89,15 @@ void KeyframePanel::apply(int field, double fileValue, quint64 gesture)
         showSelected();  // the old values stay
         return;
     }
-    m_doc->editField(f, v, gesture);
+    m_model->editField(f, v, gesture);
 }
 
 void KeyframePanel::removeSelected()
 {
     const int i = selected();
-    if (i < 0 || i >= int(m_doc->project().gait.keyframes.size()))
+    if (i < 0 || i >= int(m_model->project().gait.keyframes.size()))
         return;
-    m_doc->deleteKeyframe(i);
+    m_model->deleteKeyframe(i);
 }
 
 }  // namespace gs

@@ -9,13 +9,15 @@ class QPushButton;
 
 namespace gs {
 
-class Document;
+class ProjectModel;
+class WalkController;
 class FieldForm;
 
 class KeyframePanel : public QWidget {
     Q_OBJECT
 public:
-    explicit KeyframePanel(Document* doc, QWidget* parent = nullptr);
+    /// The keyframes of `walk`'s project, edited through its model.
+    explicit KeyframePanel(WalkController* walk, QWidget* parent = nullptr);
     QListWidget* list() const { return m_list; }
     FieldForm* form() const { return m_form; }
     int selected() const;
@@ -31,7 +33,8 @@ private:
     void refresh();
     void showSelected();
     void apply(int field, double fileValue, quint64 gesture);
-    Document* m_doc;
+    ProjectModel* m_model;
+    WalkController* m_walk;
     QListWidget* m_list;
     FieldForm* m_form;
     QPushButton* m_delete;

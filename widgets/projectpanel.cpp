@@ -1,7 +1,7 @@
 #include "projectpanel.h"
 
-#include "document.h"
 #include "kinematics/robotvalidation.h"
+#include "projectmodel.h"
 #include "pso/psopresets.h"
 
 #include <QComboBox>
@@ -20,9 +20,9 @@ FieldErrors robotAndGait(const Project& p)
 }
 }  // namespace
 
-ProjectPanel::ProjectPanel(Document* doc, Check check, QWidget* parent)
+ProjectPanel::ProjectPanel(ProjectModel* model, Check check, QWidget* parent)
     : QWidget(parent)
-    , m_doc(doc)
+    , m_model(model)
     , m_form(new FieldForm)
     , m_check(std::move(check))
 {
@@ -34,14 +34,14 @@ ProjectPanel::ProjectPanel(Document* doc, Check check, QWidget* parent)
     scroll->setWidget(m_form);
     box->addWidget(scroll);
     connect(m_form, &FieldForm::edited, this, &ProjectPanel::apply);
-    connect(doc, &Document::projectChanged, this, &ProjectPanel::refresh);
+    connect(model, &ProjectModel::projectChanged, this, &ProjectPanel::refresh);
 }
 
 void ProjectPanel::addField(const ProjectField& field)
 {
     const int i = m_form->addField(field.info, field.path);
     m_fields.push_back(field);
-    m_form->setValue(i, field.fileValue(m_doc->project()));
+    m_form->setValue(i, field.fileValue(m_model->project()));
 }
 
 void ProjectPanel::addFields(const std::vector<ProjectField>& fields)
@@ -53,21 +53,21 @@ void ProjectPanel::addFields(const std::vector<ProjectField>& fields)
 void ProjectPanel::refresh()
 {
     for (size_t i = 0; i < m_fields.size(); ++i)
-        m_form->setValue(int(i), m_fields[i].fileValue(m_doc->project()));
+        m_form->setValue(int(i), m_fields[i].fileValue(m_model->project()));
 }
 
 void ProjectPanel::apply(int index, double fileValue, quint64 gesture)
 {
     const ProjectField& f = m_fields[size_t(index)];
     const double v = fileValue * f.info.scale;
-    Project p = m_doc->project();
+    Project p = m_model->project();
     f.set(p, v);
     if (const FieldErrors e = m_check(p); !e.empty()) {  // the core's own rules: refused, the old value stays
         m_form->showMessage(formatErrors(e));
-        m_form->setValue(index, f.fileValue(m_doc->project()));
+        m_form->setValue(index, f.fileValue(m_model->project()));
         return;
     }
-    m_doc->editField(f, v, gesture);
+    m_model->editField(f, v, gesture);
 }
 
 namespace {
@@ -84,9 +84,9 @@ std::optional<bool> refinementOfPreset(const QString& name)
 }
 }  // namespace
 
-PsoPanel::PsoPanel(Document* doc, QWidget* parent)
+PsoPanel::PsoPanel(ProjectModel* model, QWidget* parent)
     : ProjectPanel(
-          doc, [](const Project& p) { return p.gait.ik.validate(); }, parent)
+          model, [](const Project& p) { return p.gait.ik.validate(); }, parent)
     , m_presets(new QComboBox)
 {
     m_presets->addItem(tr("Apply a preset…"));
@@ -111,28 +111,28 @@ PsoPanel::PsoPanel(Document* doc, QWidget* parent)
 
 bool PsoPanel::applyPreset(const QString& name)
 {
-    Project p = m_doc->project();
+    Project p = m_model->project();
     const std::optional<PsoSettings> s = withPsoPreset(name, p.gait.ik.pso);
     if (!s)
         return false;
     p.gait.ik.pso = *s;
     if (const std::optional<bool> refine = refinementOfPreset(name))
         p.gait.ik.refine = *refine;
-    m_doc->editProject(p, tr("Apply preset %1").arg(name));  // one step: every field the preset changed
+    m_model->editProject(p, tr("Apply preset %1").arg(name));  // one step: every field the preset changed
     return true;
 }
 
-ProjectPanel* makeGaitPanel(Document* doc, QWidget* parent)
+ProjectPanel* makeGaitPanel(ProjectModel* model, QWidget* parent)
 {
     auto* panel = new ProjectPanel(
-        doc, [](const Project& p) { return p.gait.validateFor(p.robot); }, parent);
+        model, [](const Project& p) { return p.gait.validateFor(p.robot); }, parent);
     panel->addFields(gaitPanelFields());
     return panel;
 }
 
-ProjectPanel* makeRobotPanel(Document* doc, QWidget* parent)
+ProjectPanel* makeRobotPanel(ProjectModel* model, QWidget* parent)
 {
-    auto* panel = new ProjectPanel(doc, &robotAndGait, parent);
+    auto* panel = new ProjectPanel(model, &robotAndGait, parent);
     panel->addFields(robotPanelFields());
     return panel;
 }

@@ -13,22 +13,22 @@ class QComboBox;
 
 namespace gs {
 
-class Document;
+class ProjectModel;
 
 class ProjectPanel : public QWidget {
     Q_OBJECT
 public:
     using Check = std::function<FieldErrors(const Project&)>;
 
-    ProjectPanel(Document* doc, Check check, QWidget* parent = nullptr);
+    ProjectPanel(ProjectModel* model, Check check, QWidget* parent = nullptr);
     void addField(const ProjectField& field);
     void addFields(const std::vector<ProjectField>& fields);
     FieldForm* form() const { return m_form; }
-    /// Re-reads every value from the document's project.
+    /// Re-reads every value from the model's project.
     void refresh();
 
 protected:
-    Document* m_doc;
+    ProjectModel* m_model;
 
 private:
     void apply(int index, double fileValue, quint64 gesture);
@@ -41,7 +41,7 @@ private:
 class PsoPanel : public ProjectPanel {
     Q_OBJECT
 public:
-    explicit PsoPanel(Document* doc, QWidget* parent = nullptr);
+    explicit PsoPanel(ProjectModel* model, QWidget* parent = nullptr);
     QComboBox* presets() const { return m_presets; }
     /// Applies preset `name` (algorithm only: the budget and the seed stay), as one undo step.
     bool applyPreset(const QString& name);
@@ -50,8 +50,8 @@ private:
     QComboBox* m_presets;
 };
 
-ProjectPanel* makeGaitPanel(Document* doc, QWidget* parent = nullptr);
+ProjectPanel* makeGaitPanel(ProjectModel* model, QWidget* parent = nullptr);
 /// Segment lengths, masses and COM offsets, foot geometry (biped robots).
-ProjectPanel* makeRobotPanel(Document* doc, QWidget* parent = nullptr);
+ProjectPanel* makeRobotPanel(ProjectModel* model, QWidget* parent = nullptr);
 
 }  // namespace gs

@@ -1,7 +1,7 @@
 #include "robotlinkpanel.h"
 
-#include "document.h"
 #include "link/linkprotocol.h"
+#include "walkcontroller.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -18,9 +18,9 @@
 
 namespace gs {
 
-RobotLinkPanel::RobotLinkPanel(Document* doc, QWidget* parent)
+RobotLinkPanel::RobotLinkPanel(WalkController* walk, QWidget* parent)
     : QWidget(parent)
-    , m_doc(doc)
+    , m_walk(walk)
     , m_port(new QComboBox)
     , m_baud(new QComboBox)
     , m_protocol(new QComboBox)
@@ -111,7 +111,7 @@ RobotLinkPanel::RobotLinkPanel(Document* doc, QWidget* parent)
             [this](const QString& r) { append(tr("capture failed: %1").arg(r)); });
     connect(&m_link, &GaitStreamer::captured, this, [this](const Eigen::VectorXd& q) {
         append(tr("captured the present pose"));
-        m_doc->adoptPose(q);
+        Q_EMIT poseCaptured(q);
     });
     connect(&m_link, &GaitStreamer::finished, this, [this](const StreamReport& r) {
         append(tr("stream ended: %1 of %2 frames sent, %3 held, %4 slowed, %5 skipped, %6 late; p99 lateness %7 ms%8")
@@ -205,25 +205,25 @@ void RobotLinkPanel::connectOrDisconnect()
     const int baud = m_baud->currentText().toInt(&ok);
     settings.baud = ok ? baud : 0;
     settings.protocol = protocolFromName(m_protocol->currentText()).value_or(LinkProtocol::Text);
-    settings.robot = m_doc->project().robot;
+    settings.robot = m_walk->projectModel()->project().robot;
     append(tr("connecting to %1 (%2)").arg(settings.portName, m_protocol->currentText()));
     m_link.connectPort(settings);
 }
 
 void RobotLinkPanel::play()
 {
-    if (!m_doc->gait() || m_doc->gait()->frames.empty()) {
-        append(
-            tr("no walk to play: %1").arg(m_doc->gaitError().isEmpty() ? tr("not generated yet") : m_doc->gaitError()));
+    if (!m_walk->gait() || m_walk->gait()->frames.empty()) {
+        append(tr("no walk to play: %1")
+                   .arg(m_walk->gaitError().isEmpty() ? tr("not generated yet") : m_walk->gaitError()));
         return;
     }
-    if (const QualityReport& q = m_doc->gait()->quality; !q.ok()) {
+    if (const QualityReport& q = m_walk->gait()->quality; !q.ok()) {
         const auto answer = QMessageBox::warning(
             this, tr("Flagged walk"),
             tr("This walk is flagged: %1 of %2 frames did not converge, %3 are unstable (the centre of mass leaves "
                "the support polygon): the robot may fall. Stream it anyway?")
                 .arg(q.framesNotConverged)
-                .arg(m_doc->gait()->frames.size())
+                .arg(m_walk->gait()->frames.size())
                 .arg(q.framesUnstable),
             QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
         if (answer != QMessageBox::Yes) {
@@ -237,7 +237,7 @@ void RobotLinkPanel::play()
     PlayOptions options;
     options.speed = m_speed->value();
     options.loops = m_loops->value();
-    m_link.play(trackFromGait(*m_doc->gait()), options);
+    m_link.play(trackFromGait(*m_walk->gait()), options);
 }
 
 void RobotLinkPanel::pauseOrResume()

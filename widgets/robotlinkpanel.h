@@ -19,12 +19,13 @@ class QSpinBox;
 
 namespace gs {
 
-class Document;
+class WalkController;
 
 class RobotLinkPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit RobotLinkPanel(Document* doc, QWidget* parent = nullptr);
+    /// The walk to play is `walk`'s; the robot whose limits bound every command is its project's.
+    explicit RobotLinkPanel(WalkController* walk, QWidget* parent = nullptr);
 
     GaitStreamer* streamer() { return &m_link; }
     QComboBox* port() const { return m_port; }
@@ -52,12 +53,16 @@ public Q_SLOTS:
     /// The pose to send in live mode (the view's current pose); ignored unless live.
     void setLivePose(const Eigen::VectorXd& q);
 
+Q_SIGNALS:
+    /// Capture read the robot's present pose (dof radians of the robot's model).
+    void poseCaptured(const Eigen::VectorXd& q);
+
 private:
     void onState(LinkState s);
     void append(const QString& line);
     void refreshPorts();
 
-    Document* m_doc;
+    WalkController* m_walk;
     GaitStreamer m_link;
     bool m_closeWindowWhenClosed = false;
     QComboBox *m_port, *m_baud, *m_protocol;

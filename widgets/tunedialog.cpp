@@ -1,10 +1,10 @@
 #include "tunedialog.h"
 
-#include "document.h"
 #include "gait/gaitfields.h"
 #include "plotstyle.h"
 #include "tune/tunereport.h"
 #include "tunewalkview.h"
+#include "walkcontroller.h"
 
 #include "qcustomplotinclude.h"
 
@@ -46,9 +46,10 @@ QString number(double v) { return std::isfinite(v) ? QString::number(v, 'g', 4) 
 
 }  // namespace
 
-TuneDialog::TuneDialog(Document* document, QWidget* parent)
+TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
     : QDialog(parent)
-    , m_doc(document)
+    , m_model(walk->projectModel())
+    , m_walkController(walk)
     , m_jobs(this)
 {
     setWindowTitle(tr("Tune the walk"));
@@ -59,8 +60,8 @@ TuneDialog::TuneDialog(Document* document, QWidget* parent)
     connect(&m_jobs, &TuneJobs::finished, this, &TuneDialog::onFinished);
     // An edit of the project makes a run of the old one stale: the run is discarded, a result can no longer be
     // applied.
-    connect(m_doc, &Document::projectChanged, this, [this] {
-        if (running() && m_startedFrom != m_doc->revision().project) {
+    connect(m_model, &ProjectModel::projectChanged, this, [this] {
+        if (running() && m_startedFrom != m_model->revision().project) {
             m_jobs.cancel();
             m_status->setText(tr("The project changed while tuning: the run was for the old project and was "
                                  "discarded. Start again to tune the project as it is now."));
@@ -182,7 +183,7 @@ void TuneDialog::buildForm()
 
 void TuneDialog::fillParameters()
 {
-    const Project& pr = m_doc->project();
+    const Project& pr = m_model->project();
     const TuneObjective objective =
         tuneObjectiveFromString(m_objective->currentData().toString()).value_or(TuneObjective::Speed);
     const std::vector<TuneParameter> defaults = defaultTuneParameters(objective, pr.robot, pr.gait);
@@ -229,7 +230,7 @@ TuneSettings TuneDialog::settings() const
 
 bool TuneDialog::running() const { return m_jobs.pending(); }
 
-bool TuneDialog::current(const JobTicket& t) const { return t.from.project == m_doc->revision().project; }
+bool TuneDialog::current(const JobTicket& t) const { return t.from.project == m_model->revision().project; }
 
 void TuneDialog::start()
 {
@@ -250,8 +251,8 @@ void TuneDialog::start()
     m_progress->setRange(0, int(std::min<long long>(s.evaluations, 1 << 30)));
     m_progress->setValue(0);
     m_status->setText(tr("Judging the starting walk..."));
-    m_startedFrom = m_doc->revision().project;
-    m_jobs.start(m_doc->revision(), m_doc->project().robot, m_doc->project().gait, s);
+    m_startedFrom = m_model->revision().project;
+    m_jobs.start(m_model->revision(), m_model->project().robot, m_model->project().gait, s);
     updateButtons();
 }
 
@@ -338,14 +339,14 @@ void TuneDialog::onFinished(const JobTicket& t, const TuneOutcome& o)
 
 void TuneDialog::apply()
 {
-    if (!m_result || m_startedFrom != m_doc->revision().project)
+    if (!m_result || m_startedFrom != m_model->revision().project)
         return;
-    Project p = m_doc->project();
+    Project p = m_model->project();
     p.gait = m_result->tunedGait;
-    m_doc->editProject(p, tr("Apply the tuned walk"));
-    m_startedFrom = m_doc->revision().project;  // the result is the project now: applying again changes nothing
-    m_doc->setMode(DesignMode::Gait);           // the walk, where its physics run is drawn
-    m_doc->simulate();
+    m_model->editProject(p, tr("Apply the tuned walk"));
+    m_startedFrom = m_model->revision().project;  // the result is the project now: applying again changes nothing
+    m_model->setMode(DesignMode::Gait);           // the walk, where its physics run is drawn
+    m_walkController->simulate();
     updateButtons();
 }
 
@@ -354,8 +355,8 @@ void TuneDialog::updateButtons()
     const bool run = running();
     m_start->setEnabled(!run);
     m_cancel->setEnabled(run);
-    m_apply->setEnabled(!run && m_result && m_startedFrom == m_doc->revision().project &&
-                        m_result->tunedGait != m_doc->project().gait);
+    m_apply->setEnabled(!run && m_result && m_startedFrom == m_model->revision().project &&
+                        m_result->tunedGait != m_model->project().gait);
     for (QWidget* w : std::initializer_list<QWidget*>{m_objective, m_steps, m_robust, m_evaluations, m_timeBudget,
                                                       m_threads, m_seed, m_parameters})
         w->setEnabled(!run);

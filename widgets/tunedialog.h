@@ -23,13 +23,15 @@ class QTableWidget;
 
 namespace gs {
 
-class Document;
+class ProjectModel;
+class WalkController;
 class TuneWalkView;
 
 class TuneDialog : public QDialog {
     Q_OBJECT
 public:
-    explicit TuneDialog(Document* document, QWidget* parent = nullptr);
+    /// Tunes the walk of `walk`'s project; Apply edits it through its model and tries the result in physics.
+    explicit TuneDialog(WalkController* walk, QWidget* parent = nullptr);
     ~TuneDialog() override;
 
     /// The settings the widgets say (the fields ticked in the table, with their ranges).
@@ -60,7 +62,8 @@ private:
     /// Whether a report of ticket `t` belongs to the project as it is now.
     bool current(const JobTicket& t) const;
 
-    Document* m_doc;
+    ProjectModel* m_model;
+    WalkController* m_walkController;
     TuneJobs m_jobs;
     quint64 m_startedFrom = 0;  ///< the project revision the run (or the shown result) came from
     std::optional<TuneResult> m_result;

@@ -1,11 +1,12 @@
 #include "undocommands.h"
 
-#include "document.h"
+#include "ikcontroller.h"
+#include "projectmodel.h"
 
 namespace gs {
 
-FieldEdit::FieldEdit(Document* doc, std::vector<Change> changes, quint64 gesture, const QString& text)
-    : m_doc(doc)
+FieldEdit::FieldEdit(ProjectModel* model, std::vector<Change> changes, quint64 gesture, const QString& text)
+    : m_model(model)
     , m_changes(std::move(changes))
     , m_gesture(gesture)
     , m_ownText(text.isEmpty())
@@ -23,14 +24,14 @@ QString FieldEdit::describe() const
 
 void FieldEdit::apply(bool after)
 {
-    Project p = m_doc->project();
+    Project p = m_model->project();
     if (after)
         for (const Change& c : m_changes)
             c.field.set(p, c.after);
     else
         for (auto c = m_changes.rbegin(); c != m_changes.rend(); ++c)
             c->field.set(p, c->before);
-    m_doc->setProject(p);
+    m_model->setProject(p);
 }
 
 void FieldEdit::undo() { apply(false); }
@@ -49,9 +50,9 @@ bool FieldEdit::mergeWith(const QUndoCommand* other)
     return true;
 }
 
-KeyframeEdit::KeyframeEdit(Document* doc, int index, std::optional<SwingKeyframe> before,
+KeyframeEdit::KeyframeEdit(ProjectModel* model, int index, std::optional<SwingKeyframe> before,
                            std::optional<SwingKeyframe> after, quint64 gesture)
-    : m_doc(doc)
+    : m_model(model)
     , m_index(index)
     , m_before(std::move(before))
     , m_after(std::move(after))
@@ -78,7 +79,7 @@ QString KeyframeEdit::describe() const
 
 void KeyframeEdit::apply(const std::optional<SwingKeyframe>& from, const std::optional<SwingKeyframe>& to)
 {
-    Project p = m_doc->project();
+    Project p = m_model->project();
     std::vector<SwingKeyframe>& keys = p.gait.keyframes;
     const auto at = keys.begin() + m_index;
     if (from && to)
@@ -87,7 +88,7 @@ void KeyframeEdit::apply(const std::optional<SwingKeyframe>& from, const std::op
         keys.insert(at, *to);
     else
         keys.erase(at);
-    m_doc->setProject(p);
+    m_model->setProject(p);
 }
 
 void KeyframeEdit::undo() { apply(m_after, m_before); }
@@ -104,25 +105,25 @@ bool KeyframeEdit::mergeWith(const QUndoCommand* other)
     return true;
 }
 
-ProjectReplace::ProjectReplace(Document* doc, Project before, Project after, const QString& text)
+ProjectReplace::ProjectReplace(ProjectModel* model, Project before, Project after, const QString& text)
     : QUndoCommand(text)
-    , m_doc(doc)
+    , m_model(model)
     , m_before(std::move(before))
     , m_after(std::move(after))
 {
 }
 
-void ProjectReplace::undo() { m_doc->setProject(m_before); }
-void ProjectReplace::redo() { m_doc->setProject(m_after); }
+void ProjectReplace::undo() { m_model->setProject(m_before); }
+void ProjectReplace::redo() { m_model->setProject(m_after); }
 
-TargetMoveCommand::TargetMoveCommand(Document* doc, Which which, Eigen::Vector2d from, Eigen::Vector2d to)
+TargetMoveCommand::TargetMoveCommand(IkController* ik, Which which, Eigen::Vector2d from, Eigen::Vector2d to)
     : QUndoCommand(QObject::tr("%1 (%2, %3) mm -> (%4, %5) mm")
                        .arg(which == Point ? QObject::tr("target") : QObject::tr("COM target"))
                        .arg(from.x() * 1000, 0, 'f', 1)
                        .arg(from.y() * 1000, 0, 'f', 1)
                        .arg(to.x() * 1000, 0, 'f', 1)
                        .arg(to.y() * 1000, 0, 'f', 1))
-    , m_doc(doc)
+    , m_ik(ik)
     , m_which(which)
     , m_from(from)
     , m_to(to)
@@ -132,9 +133,9 @@ TargetMoveCommand::TargetMoveCommand(Document* doc, Which which, Eigen::Vector2d
 void TargetMoveCommand::apply(const Eigen::Vector2d& v)
 {
     if (m_which == Point)
-        m_doc->setIkTarget(v);
+        m_ik->setTarget(v);
     else
-        m_doc->setComTarget(v);
+        m_ik->setComTarget(v);
 }
 
 void TargetMoveCommand::undo() { apply(m_from); }

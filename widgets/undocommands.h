@@ -15,7 +15,8 @@
 
 namespace gs {
 
-class Document;
+class IkController;
+class ProjectModel;
 
 /// One or more fields of the project set to new values (internal units), applied as one change.
 class FieldEdit : public QUndoCommand {
@@ -25,7 +26,7 @@ public:
         double before = 0.0, after = 0.0;
     };
     /// `text` empty: the History says the change itself ("gait.period 0.8 s -> 0.6 s", several joined by ", ").
-    FieldEdit(Document* doc, std::vector<Change> changes, quint64 gesture, const QString& text = QString());
+    FieldEdit(ProjectModel* model, std::vector<Change> changes, quint64 gesture, const QString& text = QString());
     void undo() override;
     void redo() override;
     int id() const override { return 1; }
@@ -36,7 +37,7 @@ public:
 private:
     void apply(bool after);
     QString describe() const;
-    Document* m_doc;
+    ProjectModel* m_model;
     std::vector<Change> m_changes;
     quint64 m_gesture;
     bool m_ownText;
@@ -45,8 +46,8 @@ private:
 /// A swing keyframe added (no `before`), moved or set (both) or deleted (no `after`) at `index` of the list.
 class KeyframeEdit : public QUndoCommand {
 public:
-    KeyframeEdit(Document* doc, int index, std::optional<SwingKeyframe> before, std::optional<SwingKeyframe> after,
-                 quint64 gesture);
+    KeyframeEdit(ProjectModel* model, int index, std::optional<SwingKeyframe> before,
+                 std::optional<SwingKeyframe> after, quint64 gesture);
     void undo() override;
     void redo() override;
     int id() const override { return 2; }
@@ -56,7 +57,7 @@ public:
 private:
     void apply(const std::optional<SwingKeyframe>& from, const std::optional<SwingKeyframe>& to);
     QString describe() const;
-    Document* m_doc;
+    ProjectModel* m_model;
     int m_index;
     std::optional<SwingKeyframe> m_before, m_after;
     quint64 m_gesture;
@@ -66,12 +67,12 @@ private:
 /// edits no panel makes (a script, a test). Never merges.
 class ProjectReplace : public QUndoCommand {
 public:
-    ProjectReplace(Document* doc, Project before, Project after, const QString& text);
+    ProjectReplace(ProjectModel* model, Project before, Project after, const QString& text);
     void undo() override;
     void redo() override;
 
 private:
-    Document* m_doc;
+    ProjectModel* m_model;
     Project m_before, m_after;
 };
 
@@ -79,13 +80,13 @@ private:
 class TargetMoveCommand : public QUndoCommand {
 public:
     enum Which { Point, Com };
-    TargetMoveCommand(Document* doc, Which which, Eigen::Vector2d from, Eigen::Vector2d to);
+    TargetMoveCommand(IkController* ik, Which which, Eigen::Vector2d from, Eigen::Vector2d to);
     void undo() override;
     void redo() override;
 
 private:
     void apply(const Eigen::Vector2d& v);
-    Document* m_doc;
+    IkController* m_ik;
     Which m_which;
     Eigen::Vector2d m_from, m_to;
 };

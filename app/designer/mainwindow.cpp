@@ -1,18 +1,15 @@
 #include "mainwindow.h"
 
-#include "base/units.h"
 #include "convergenceplot.h"
 #include "gaitplots.h"
 #include "gesture.h"
 #include "jointlimitsmodel.h"
 #include "keyframepanel.h"
-#include "kinematics/bipedmodel.h"
 #include "projectpanel.h"
 #include "qualitypanel.h"
 #include "reporttable.h"
 #include "robotlinkpanel.h"
 #include "settings.h"
-#include "sim/simreporttext.h"
 #include "timeline.h"
 #include "torqueplot.h"
 
@@ -26,7 +23,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
-#include <QRegularExpression>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -40,7 +36,9 @@ namespace gs {
 
 MainWindow::MainWindow(bool restoreLayout, QWidget* parent)
     : QMainWindow(parent)
-    , m_doc(new Document(this))
+    , m_model(new ProjectModel(this))
+    , m_ik(new IkController(m_model, this))
+    , m_walk(new WalkController(m_model, this))
     , m_view(new RobotView)
     , m_settings(new Settings(this))
     , m_dragGesture(newGesture())
@@ -52,10 +50,30 @@ MainWindow::MainWindow(bool restoreLayout, QWidget* parent)
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     buildActions();
+    connectActions();
     buildMenus();
     buildToolBars();
     buildDocks();
 
+    buildStatusBar();
+    wireControllers();
+
+    if (!restoreLayout || !restoreGeometry(m_settings->windowGeometry()))
+        resize(1280, 800);
+    if (restoreLayout)
+        loadLayouts();
+    switchLayout(m_model->mode());
+    m_limits->setRobot(m_model->project().robot);
+    syncTitle();
+    syncView();
+    m_ik->solve();
+    m_walk->regenerate();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildStatusBar()
+{
     m_status = new QLabel;
     m_status->setObjectName(QStringLiteral("solveStatus"));
     m_cursor = new QLabel;
@@ -69,48 +87,50 @@ MainWindow::MainWindow(bool restoreLayout, QWidget* parent)
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancelGait);
     statusBar()->addPermanentWidget(m_cursor);
-    connect(m_cancelGait, &QToolButton::clicked, m_doc, &Document::cancelGait);
+    connect(m_cancelGait, &QToolButton::clicked, m_walk, &WalkController::cancelGait);
+}
 
-    connect(m_doc, &Document::snapshotChanged, this, &MainWindow::syncView);
-    connect(m_doc, &Document::solveFinished, this, [this] {
-        m_firstSolve = true;
+void MainWindow::wireControllers()
+{
+    // What the model and the controllers report, into the view, the status bar and the title.
+    connect(m_ik, &IkController::snapshotChanged, this, &MainWindow::syncView);
+    connect(m_ik, &IkController::solveFinished, this, [this] {
         syncView();
         syncStatus();
     });
-    connect(m_doc, &Document::ikSetupChanged, this, [this] {
+    connect(m_ik, &IkController::setupChanged, this, [this] {
         syncJointTable();
         syncView();
     });
-    connect(m_doc, &Document::ikTargetChanged, this, &MainWindow::syncView);
-    connect(m_doc, &Document::solveStarted, this, &MainWindow::syncStatus);
-    connect(m_doc, &Document::gaitStarted, this, [this] { m_progress->setValue(0); });
-    connect(m_doc, &Document::gaitProgress, this, [this](int done, int total) {
+    connect(m_ik, &IkController::targetChanged, this, &MainWindow::syncView);
+    connect(m_ik, &IkController::solveStarted, this, &MainWindow::syncStatus);
+    connect(m_walk, &WalkController::gaitStarted, this, [this] { m_progress->setValue(0); });
+    connect(m_walk, &WalkController::gaitProgress, this, [this](int done, int total) {
         m_progress->setRange(0, total);
         m_progress->setValue(done);
         const bool long_ = total > 2000;  // only a long walk needs the bar and a cancel button
         m_progress->setVisible(long_ && done < total);
         m_cancelGait->setVisible(long_ && done < total);
     });
-    connect(m_doc, &Document::gaitFinished, this, [this] {
-        m_firstWalk = true;
+    connect(m_walk, &WalkController::gaitFinished, this, [this] {
         m_progress->setVisible(false);
         m_cancelGait->setVisible(false);
         syncGait();
     });
-    connect(m_doc, &Document::currentFrameChanged, this, [this](int f) {
+    connect(m_walk, &WalkController::currentFrameChanged, this, [this](int f) {
         m_timeline->setFrame(f);
         m_plots->setCurrentFrame(f);
-        if (m_doc->gait() && f < int(m_doc->gait()->frames.size()))
-            m_torques->setCurrentTime(m_doc->gait()->frames[size_t(f)].time);
+        if (m_walk->gait() && f < int(m_walk->gait()->frames.size()))
+            m_torques->setCurrentTime(m_walk->gait()->frames[size_t(f)].time);
         syncView();
     });
-    connect(m_doc, &Document::projectChanged, this, [this] {
-        m_limits->setRobot(m_doc->project().robot);
+    connect(m_model, &ProjectModel::projectChanged, this, [this] {
+        m_limits->setRobot(m_model->project().robot);
         syncTitle();
     });
-    connect(m_doc, &Document::modifiedChanged, this, &MainWindow::syncTitle);
-    connect(m_doc, &Document::filePathChanged, this, &MainWindow::syncTitle);
-    connect(m_doc, &Document::modeChanged, this, [this](DesignMode mode) {
+    connect(m_model, &ProjectModel::modifiedChanged, this, &MainWindow::syncTitle);
+    connect(m_model, &ProjectModel::filePathChanged, this, &MainWindow::syncTitle);
+    connect(m_model, &ProjectModel::modeChanged, this, [this](DesignMode mode) {
         (mode == DesignMode::Ik ? m_ikMode : m_gaitMode)->setChecked(true);
         switchLayout(mode);
         m_view->setComVerticalOnly(mode == DesignMode::Gait);
@@ -118,26 +138,15 @@ MainWindow::MainWindow(bool restoreLayout, QWidget* parent)
         m_view->fit();
         syncStatus();
     });
-    connect(m_doc, &Document::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    const auto showMessage = [this](const QString& m) { statusBar()->showMessage(m, 8000); };
+    connect(m_ik, &IkController::message, this, showMessage);
+    connect(m_walk, &WalkController::message, this, showMessage);
     connect(m_view, &RobotView::handleMoved, this, &MainWindow::onHandleMoved);
     connect(m_view, &RobotView::handleReleased, this, &MainWindow::onHandleReleased);
     connect(m_view, &RobotView::cursorMoved, this, [this](const Eigen::Vector2d& w) {
         m_cursor->setText(tr("x %1 mm  y %2 mm").arg(w.x() * 1000, 0, 'f', 1).arg(w.y() * 1000, 0, 'f', 1));
     });
-
-    if (!restoreLayout || !restoreGeometry(m_settings->windowGeometry()))
-        resize(1280, 800);
-    if (restoreLayout)
-        loadLayouts();
-    switchLayout(m_doc->mode());
-    m_limits->setRobot(m_doc->project().robot);
-    syncTitle();
-    syncView();
-    m_doc->solve();
-    m_doc->regenerate();
 }
-
-MainWindow::~MainWindow() = default;
 
 void MainWindow::buildActions()
 {
@@ -155,9 +164,9 @@ void MainWindow::buildActions()
     m_saveAs = make(tr("Save &As…"), QKeySequence::SaveAs, tr("Save the project under a new name"));
     m_export = make(tr("&Export gait…"), QKeySequence(tr("Ctrl+E")), tr("Write the walk as CSV or JSON"));
     m_quit = make(tr("&Quit"), QKeySequence::Quit, tr("Quit GaitSwarm"));
-    m_undo = m_doc->undoStack()->createUndoAction(this, tr("&Undo"));
+    m_undo = m_model->undoStack()->createUndoAction(this, tr("&Undo"));
     m_undo->setShortcut(QKeySequence::Undo);
-    m_redo = m_doc->undoStack()->createRedoAction(this, tr("&Redo"));
+    m_redo = m_model->undoStack()->createRedoAction(this, tr("&Redo"));
     m_redo->setShortcut(QKeySequence::Redo);
     m_solve = make(tr("Solve"), QKeySequence(Qt::Key_F5), tr("Solve the IK goal with the whole swarm"));
     m_live = make(tr("Live"), {}, tr("Re-solve while a target is dragged"));
@@ -193,57 +202,105 @@ void MainWindow::buildActions()
         m_modes->addAction(a);
     }
     m_ikMode->setChecked(true);
+}
 
+void MainWindow::connectActions()
+{
     connect(m_new, &QAction::triggered, this, &MainWindow::newProject);
     connect(m_open, &QAction::triggered, this, &MainWindow::open);
     connect(m_save, &QAction::triggered, this, &MainWindow::save);
     connect(m_saveAs, &QAction::triggered, this, &MainWindow::saveAs);
     connect(m_export, &QAction::triggered, this, &MainWindow::exportGait);
     connect(m_quit, &QAction::triggered, this, &QWidget::close);
-    connect(m_solve, &QAction::triggered, m_doc, &Document::solve);
-    connect(m_live, &QAction::toggled, m_doc, &Document::setLiveSolve);
-    connect(m_step, &QAction::triggered, m_doc, &Document::step);
-    connect(m_run, &QAction::triggered, m_doc, &Document::run);
-    connect(m_pause, &QAction::triggered, m_doc, &Document::pause);
-    connect(m_reset, &QAction::triggered, m_doc, &Document::startStepping);
-    connect(m_cancel, &QAction::triggered, m_doc, &Document::cancel);
-    connect(m_trace, &QAction::triggered, this, [this] {
-        m_doc->trace(m_tracePath->currentIndex() == 0 ? TracePath::SwingArc : TracePath::Line, m_tracePoints->value());
+    connect(m_solve, &QAction::triggered, m_ik, &IkController::solve);
+    connect(m_live, &QAction::toggled, m_ik, &IkController::setLiveSolve);
+    connect(m_step, &QAction::triggered, m_ik, &IkController::step);
+    connect(m_run, &QAction::triggered, m_ik, &IkController::run);
+    connect(m_pause, &QAction::triggered, m_ik, &IkController::pause);
+    connect(m_reset, &QAction::triggered, m_ik, &IkController::startStepping);
+    connect(m_cancel, &QAction::triggered, this, [this] {
+        m_ik->cancel();
+        m_walk->cancel();
     });
-    connect(m_comGoal, &QAction::toggled, m_doc, &Document::setComGoal);
+    connect(m_trace, &QAction::triggered, this, [this] {
+        m_ik->trace(m_tracePath->currentIndex() == 0 ? TracePath::SwingArc : TracePath::Line, m_tracePoints->value());
+    });
+    connect(m_comGoal, &QAction::toggled, m_ik, &IkController::setComGoal);
     connect(m_physics, &QAction::triggered, this, [this] {
-        m_doc->setMode(DesignMode::Gait);
-        m_doc->simulate();
+        m_model->setMode(DesignMode::Gait);
+        m_walk->simulate();
     });
     connect(m_fit, &QAction::triggered, m_view, &RobotView::fit);
     connect(m_showLimits, &QAction::toggled, m_view, &RobotView::setShowLimits);
     connect(m_showWorkspace, &QAction::toggled, m_view, &RobotView::setShowWorkspace);
     connect(m_showSwarm, &QAction::toggled, m_view, &RobotView::setShowSwarm);
-    connect(m_ikMode, &QAction::triggered, this, [this] { m_doc->setMode(DesignMode::Ik); });
-    connect(m_gaitMode, &QAction::triggered, this, [this] { m_doc->setMode(DesignMode::Gait); });
+    connect(m_ikMode, &QAction::triggered, this, [this] { m_model->setMode(DesignMode::Ik); });
+    connect(m_gaitMode, &QAction::triggered, this, [this] { m_model->setMode(DesignMode::Gait); });
+}
+
+QDockWidget* MainWindow::addDock(QWidget* w, const QString& title, const char* name, Qt::DockWidgetArea area)
+{
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(QLatin1String(name));
+    d->setWidget(w);
+    addDockWidget(area, d);
+    m_viewMenuDocks->addAction(d->toggleViewAction());
+    return d;
 }
 
 void MainWindow::buildDocks()
 {
-    const auto dock = [this](QWidget* w, const QString& title, const char* name, Qt::DockWidgetArea area) {
-        auto* d = new QDockWidget(title, this);
-        d->setObjectName(QLatin1String(name));
-        d->setWidget(w);
-        addDockWidget(area, d);
-        m_viewMenuDocks->addAction(d->toggleViewAction());
-        return d;
-    };
-    m_pso = new PsoPanel(m_doc);
-    m_gaitPanel = makeGaitPanel(m_doc);
-    m_robotPanel = makeRobotPanel(m_doc);
-    auto* psoDock = dock(m_pso, tr("PSO"), "psoDock", Qt::RightDockWidgetArea);
-    auto* gaitDock = dock(m_gaitPanel, tr("Gait"), "gaitDock", Qt::RightDockWidgetArea);
-    auto* robotDock = dock(m_robotPanel, tr("Robot"), "robotDock", Qt::RightDockWidgetArea);
+    buildRightDocks();
+    buildLeftDocks();
+    buildBottomDocks();
+    buildCentre();
+}
+
+void MainWindow::buildRightDocks()
+{
+    // The project's numbers, the robot link and the keyframes, tabbed; the PSO panel in front.
+    m_pso = new PsoPanel(m_model);
+    m_gaitPanel = makeGaitPanel(m_model);
+    m_robotPanel = makeRobotPanel(m_model);
+    auto* psoDock = addDock(m_pso, tr("PSO"), "psoDock", Qt::RightDockWidgetArea);
+    auto* gaitDock = addDock(m_gaitPanel, tr("Gait"), "gaitDock", Qt::RightDockWidgetArea);
+    auto* robotDock = addDock(m_robotPanel, tr("Robot"), "robotDock", Qt::RightDockWidgetArea);
     tabifyDockWidget(psoDock, gaitDock);
     tabifyDockWidget(gaitDock, robotDock);
     psoDock->raise();
     resizeDocks({psoDock}, {360}, Qt::Horizontal);
 
+    m_link = new RobotLinkPanel(m_walk);
+    auto* linkDock = addDock(m_link, tr("Robot link"), "linkDock", Qt::RightDockWidgetArea);
+    tabifyDockWidget(robotDock, linkDock);
+    psoDock->raise();
+    auto* estop = new QAction(tr("Emergency stop"), this);
+    estop->setShortcuts({QKeySequence(tr("Shift+Esc")), QKeySequence(Qt::Key_F12)});
+    estop->setShortcutContext(Qt::ApplicationShortcut);
+    connect(estop, &QAction::triggered, m_link, &RobotLinkPanel::emergencyStop);
+    connect(m_link, &RobotLinkPanel::poseCaptured, m_ik, &IkController::adoptPose);
+    addAction(estop);
+    // Live mode sends the pose shown: the IK playground's robot leg as it is dragged, the walk's current frame.
+    connect(m_ik, &IkController::solveFinished, this, [this] {
+        if (m_model->mode() == DesignMode::Ik && m_ik->chain() == IkChain::RobotLeg)
+            m_link->setLivePose(m_ik->pose());
+    });
+    connect(m_walk, &WalkController::currentFrameChanged, this, [this](int f) {
+        if (m_model->mode() == DesignMode::Gait && m_walk->gait() && f < int(m_walk->gait()->frames.size()))
+            m_link->setLivePose(m_walk->gait()->frames[size_t(f)].angles);
+    });
+
+    m_keyframes = new KeyframePanel(m_walk);
+    auto* keyDock = addDock(m_keyframes, tr("Keyframes"), "keyframesDock", Qt::RightDockWidgetArea);
+    tabifyDockWidget(linkDock, keyDock);
+    psoDock->raise();
+    connect(m_keyframes, &KeyframePanel::frameWanted, m_walk, &WalkController::setCurrentFrame);
+    connect(m_model, &ProjectModel::projectChanged, this, &MainWindow::syncKeyframes);
+}
+
+void MainWindow::buildLeftDocks()
+{
+    // The joint limits, the walk's quality, the history and the physics report.
     auto* limits = new QWidget;
     auto* box = new QVBoxLayout(limits);
     m_limits = new JointLimitsModel(this);
@@ -257,49 +314,21 @@ void MainWindow::buildDocks()
     box->addWidget(m_limitsView);
     box->addWidget(m_limitsMessage);
     connect(m_limits, &JointLimitsModel::refused, m_limitsMessage, &QLabel::setText);
-    connect(m_limits, &JointLimitsModel::edited, this, [this](const RobotDescription& r, const QString& what) {
-        m_limitsMessage->clear();
-        Q_UNUSED(what);
-        Project p = m_doc->project();
-        p.robot = r;
-        if (const FieldErrors e = p.gait.validateFor(r); !e.empty()) {
-            m_limitsMessage->setText(formatErrors(e));
-            m_limits->setRobot(m_doc->project().robot);
-            return;
-        }
-        for (int row = 0; row < JointLimitsModel::robotRowCount(r); ++row)  // the limit that changed: its command
-            for (const bool max : {false, true})
-                if (const ProjectField f = jointLimitField(r, row, max); f.get(p) != f.get(m_doc->project()))
-                    m_doc->editField(f, f.get(p));
+    connect(m_limits, &JointLimitsModel::edited, this, [this](const RobotDescription& r) {
+        const QString refused = m_model->editJointLimits(r);
+        m_limitsMessage->setText(refused);
+        if (!refused.isEmpty())
+            m_limits->setRobot(m_model->project().robot);  // the table shows the limits kept
     });
-    dock(limits, tr("Joint limits"), "limitsDock", Qt::LeftDockWidgetArea);
+    addDock(limits, tr("Joint limits"), "limitsDock", Qt::LeftDockWidgetArea);
 
     m_quality = new QualityPanel;
-    connect(m_quality, &QualityPanel::frameActivated, m_doc, &Document::setCurrentFrame);
-    dock(m_quality, tr("Quality"), "qualityDock", Qt::LeftDockWidgetArea);
-    m_history = new QUndoView(m_doc->undoStack());
+    connect(m_quality, &QualityPanel::frameActivated, m_walk, &WalkController::setCurrentFrame);
+    addDock(m_quality, tr("Quality"), "qualityDock", Qt::LeftDockWidgetArea);
+    m_history = new QUndoView(m_model->undoStack());
     m_history->setEmptyLabel(tr("<opened>"));
-    auto* history = dock(m_history, tr("History"), "historyDock", Qt::LeftDockWidgetArea);
+    auto* history = addDock(m_history, tr("History"), "historyDock", Qt::LeftDockWidgetArea);
     resizeDocks({history}, {320}, Qt::Horizontal);
-
-    m_link = new RobotLinkPanel(m_doc);
-    auto* linkDock = dock(m_link, tr("Robot link"), "linkDock", Qt::RightDockWidgetArea);
-    tabifyDockWidget(robotDock, linkDock);
-    psoDock->raise();
-    auto* estop = new QAction(tr("Emergency stop"), this);
-    estop->setShortcuts({QKeySequence(tr("Shift+Esc")), QKeySequence(Qt::Key_F12)});
-    estop->setShortcutContext(Qt::ApplicationShortcut);
-    connect(estop, &QAction::triggered, m_link, &RobotLinkPanel::emergencyStop);
-    addAction(estop);
-    // Live mode sends the pose shown: the IK playground's robot leg as it is dragged, the walk's current frame.
-    connect(m_doc, &Document::solveFinished, this, [this] {
-        if (m_doc->mode() == DesignMode::Ik && m_doc->ikChain() == IkChain::RobotLeg)
-            m_link->setLivePose(m_doc->ikPose());
-    });
-    connect(m_doc, &Document::currentFrameChanged, this, [this](int f) {
-        if (m_doc->mode() == DesignMode::Gait && m_doc->gait() && f < int(m_doc->gait()->frames.size()))
-            m_link->setLivePose(m_doc->gait()->frames[size_t(f)].angles);
-    });
 
     m_physicsReport = new ReportTable;
     m_physicsReport->setObjectName(QStringLiteral("physicsReport"));
@@ -309,42 +338,44 @@ void MainWindow::buildDocks()
     auto* physics = new QTabWidget;
     physics->addTab(m_physicsReport, tr("Report"));
     physics->addTab(m_torques, tr("Torques"));
-    auto* physicsDock = dock(physics, tr("Physics"), "physicsDock", Qt::LeftDockWidgetArea);
+    auto* physicsDock = addDock(physics, tr("Physics"), "physicsDock", Qt::LeftDockWidgetArea);
     tabifyDockWidget(m_quality->parentWidget() ? qobject_cast<QDockWidget*>(m_quality->parentWidget()) : physicsDock,
                      physicsDock);
-    connect(m_doc, &Document::simulationStarted, this, [this] { m_physicsReport->setMessage(tr("simulating…")); });
-    connect(m_doc, &Document::simulationFinished, this, &MainWindow::syncPhysics);
+    connect(m_walk, &WalkController::simulationStarted, this,
+            [this] { m_physicsReport->setMessage(tr("simulating…")); });
+    connect(m_walk, &WalkController::simulationFinished, this, &MainWindow::syncPhysics);
+}
 
+void MainWindow::buildBottomDocks()
+{
+    // Under the view: the IK's convergence and the walk's plots, tabbed.
     m_convergence = new ConvergencePlot;
-    auto* convDock = dock(m_convergence, tr("Convergence"), "convergenceDock", Qt::BottomDockWidgetArea);
+    auto* convDock = addDock(m_convergence, tr("Convergence"), "convergenceDock", Qt::BottomDockWidgetArea);
     m_plots = new GaitPlots;
     m_plots->setMinimumSize(240, 150);  // the window fits a laptop screen; the dock grows the plots
     m_plots->setPanelVisible(GaitPlots::Panel::Ankle, false);  // four panels by default; the buttons show the rest
     m_plots->setPanelVisible(GaitPlots::Panel::Margins, false);
     m_plots->setPanelVisible(GaitPlots::Panel::Torque, false);
-    auto* plotsDock = dock(m_plots, tr("Walk plots"), "plotsDock", Qt::BottomDockWidgetArea);
+    auto* plotsDock = addDock(m_plots, tr("Walk plots"), "plotsDock", Qt::BottomDockWidgetArea);
     tabifyDockWidget(convDock, plotsDock);
     convDock->raise();
-    connect(m_doc, &Document::solveStarted, m_convergence, &ConvergencePlot::clear);
-    connect(m_doc, &Document::snapshotChanged, this, [this] {
-        if (m_doc->snapshot())
-            m_convergence->addSnapshot(*m_doc->snapshot());
+    connect(m_ik, &IkController::solveStarted, m_convergence, &ConvergencePlot::clear);
+    connect(m_ik, &IkController::snapshotChanged, this, [this] {
+        if (m_ik->snapshot())
+            m_convergence->addSnapshot(*m_ik->snapshot());
     });
-    connect(m_doc, &Document::solveFinished, this, [this] {
-        if (m_doc->ikResult() && !m_doc->ikResult()->history.empty())
-            m_convergence->setResult(*m_doc->ikResult());
+    connect(m_ik, &IkController::solveFinished, this, [this] {
+        if (m_ik->result() && !m_ik->result()->history.empty())
+            m_convergence->setResult(*m_ik->result());
     });
-    connect(m_plots, &GaitPlots::frameClicked, m_doc, &Document::setCurrentFrame);
+    connect(m_plots, &GaitPlots::frameClicked, m_walk, &WalkController::setCurrentFrame);
+    resizeDocks({convDock}, {300}, Qt::Vertical);
+}
 
-    m_keyframes = new KeyframePanel(m_doc);
-    auto* keyDock = dock(m_keyframes, tr("Keyframes"), "keyframesDock", Qt::RightDockWidgetArea);
-    tabifyDockWidget(linkDock, keyDock);
-    psoDock->raise();
-    connect(m_keyframes, &KeyframePanel::frameWanted, m_doc, &Document::setCurrentFrame);
-    connect(m_doc, &Document::projectChanged, this, &MainWindow::syncKeyframes);
-
+void MainWindow::buildCentre()
+{
     m_timeline = new Timeline;
-    connect(m_timeline, &Timeline::frameChanged, m_doc, &Document::setCurrentFrame);
+    connect(m_timeline, &Timeline::frameChanged, m_walk, &WalkController::setCurrentFrame);
     connect(m_timeline, &Timeline::keyframeSelected, this, [this](int tick) {
         if (tick >= 0 && tick < int(m_keyframeTicks.size())) {
             m_keyframes->select(m_keyframeTicks[size_t(tick)].second);
@@ -362,7 +393,6 @@ void MainWindow::buildDocks()
     column->addWidget(m_view, 1);
     column->addWidget(m_timeline);
     setCentralWidget(centre);
-    resizeDocks({convDock}, {300}, Qt::Vertical);
     addAction(m_play);
     addAction(m_cancel);  // Esc in both modes: the playground's tool bar, which also holds it, is hidden in the other
     for (const auto& [key, slot] :
@@ -376,193 +406,6 @@ void MainWindow::buildDocks()
 
 QString MainWindow::limitsMessage() const { return m_limitsMessage->text(); }
 QString MainWindow::physicsReport() const { return m_physicsReport->text(); }
-
-void MainWindow::syncPhysics()
-{
-    const auto& sim = m_doc->simulation();
-    if (!sim) {
-        m_physicsReport->setMessage(m_doc->simulationError());
-        m_torques->setSimulation(std::nullopt);
-        m_timeline->setDepartedFrames({});
-        syncView();
-        return;
-    }
-    const QString report = simReportText(*sim, int(sim->frames.size()));
-    static const QRegularExpression ok(QStringLiteral("^result\\s+ok"), QRegularExpression::MultilineOption);
-    m_physicsReport->setReport(report, QStringLiteral("result"), ok.match(report).hasMatch());
-    m_torques->setSimulation(sim);
-    // Frames where the simulation departs from the plan: the COM 10 mm away, or a joint 10 degrees behind.
-    std::vector<int> departed;
-    for (size_t k = 0; k < sim->frames.size(); ++k)
-        if (sim->frames[k].comError > 0.010 || sim->frames[k].trackingError > degToRad(10.0))
-            departed.push_back(int(k));
-    m_timeline->setDepartedFrames(departed);
-    syncView();
-}
-
-bool MainWindow::firstResultReady() const
-{
-    return m_doc->mode() == DesignMode::Ik ? m_firstSolve && m_firstWalk : m_firstWalk;
-}
-
-// ---- keeping the view and the labels in step with the document ----
-
-void MainWindow::syncView()
-{
-    if (m_doc->mode() == DesignMode::Ik) {
-        m_view->setWalk(std::nullopt, 0);
-        m_view->setGhost(std::nullopt);  // the physics run belongs to the walk, not to the playground
-        m_view->setModel(m_doc->ikModel());
-        // While the swarm is stepped, the swarm alone: its particles faint, its best in red (the paper's Fig. 5).
-        m_view->setPose(m_doc->stepping() ? Eigen::VectorXd() : m_doc->ikPose());
-        m_view->setSwarm(m_doc->snapshot());
-        m_view->setTrace(m_doc->tracePoses());
-        if (m_view->dragging() == RobotView::Handle::None) {
-            m_view->setTarget(m_doc->ikTarget());
-            m_view->setComTarget(m_doc->comGoal() ? std::optional(m_doc->comTarget()) : std::nullopt);
-        }
-        syncStatus();
-        return;
-    }
-    const std::optional<Gait>& g = m_doc->gait();
-    m_view->setSwarm(std::nullopt);
-    m_view->setTrace({});
-    if (!g || g->frames.empty()) {
-        m_view->setWalk(std::nullopt, 0);
-        m_view->setPose({});
-        m_view->setTarget(std::nullopt);
-        m_view->setComTarget(std::nullopt);
-        return;
-    }
-    const int i = std::clamp(m_doc->currentFrame(), 0, int(g->frames.size()) - 1);
-    const GaitFrame& f = g->frames[size_t(i)];
-    // The chain rooted at this frame's stance foot, the pose as solved; the handles on the swing foot and the COM.
-    m_view->setModel(std::make_shared<BipedModel>(g->robot.biped, f.stance, Eigen::Vector2d(f.stanceX, 0.0)));
-    m_view->setPose(f.angles);
-    m_view->setWalk(g, i);
-    const auto& sim = m_doc->simulation();
-    m_view->setGhost(sim && i < int(sim->frames.size()) ? std::optional(sim->frames[size_t(i)].pose) : std::nullopt);
-    if (m_view->dragging() == RobotView::Handle::None) {
-        m_view->setTarget(f.phase != GaitPhase::DoubleSupport ? std::optional(f.swing) : std::nullopt);
-        m_view->setComTarget(Eigen::Vector2d(f.com.x(), m_doc->project().gait.comHeight));
-    }
-}
-
-void MainWindow::syncTitle()
-{
-    setWindowTitle(tr("%1[*] - GaitSwarm").arg(m_doc->displayName()));
-    setWindowModified(m_doc->isModified());
-}
-
-void MainWindow::syncStatus()
-{
-    if (m_doc->mode() == DesignMode::Gait) {
-        const std::optional<Gait>& g = m_doc->gait();
-        m_status->setText(g ? tr("walk: %1 frames, %2 not converged, %3 unstable, generated in %4 ms")
-                                  .arg(g->quality.frames)
-                                  .arg(g->quality.framesNotConverged)
-                                  .arg(g->quality.framesUnstable)
-                                  .arg(g->quality.timeMs, 0, 'f', 1)
-                            : m_doc->gaitError());
-        return;
-    }
-    const auto& snap = m_doc->snapshot();
-    const auto& r = m_doc->ikResult();
-    if (m_doc->solving() && snap) {
-        m_status->setText(tr("%1: iteration %2, best fitness %3, %4 evaluations")
-                              .arg(m_doc->stepping() ? tr("stepping") : tr("solving"))
-                              .arg(snap->iteration)
-                              .arg(snap->bestFitness, 0, 'g', 3)
-                              .arg(snap->evaluations));
-        return;
-    }
-    if (!r)
-        return;
-    QString words;
-    switch (r->status) {
-    case StopReason::Converged: words = tr("converged"); break;
-    case StopReason::Cancelled: words = tr("cancelled"); break;
-    case StopReason::InvalidInput: words = tr("invalid input: %1").arg(r->message); break;
-    default:
-        words = tr("not reached (%1): the target is %2 mm away at best")
-                    .arg(nameOf(r->status))
-                    .arg(r->residual * 1000, 0, 'f', 3);
-        break;
-    }
-    m_status->setText(tr("%1 — iteration %2, best fitness %3, residual %4 mm, %5 FK evaluations, %6 ms")
-                          .arg(words)
-                          .arg(r->iterations)
-                          .arg(r->fitness, 0, 'g', 3)
-                          .arg(r->residual * 1000, 0, 'g', 3)
-                          .arg(r->evaluations)
-                          .arg(r->timeMs, 0, 'f', 2));
-}
-
-void MainWindow::syncKeyframes()
-{
-    m_keyframeTicks = m_doc->keyframeFrames();
-    std::vector<int> frames;
-    for (const auto& [f, i] : m_keyframeTicks)
-        frames.push_back(f);
-    m_timeline->setKeyframeFrames(frames);
-}
-
-void MainWindow::syncGait()
-{
-    const std::optional<Gait>& g = m_doc->gait();
-    if (g)
-        m_plots->setGait(*g);
-    else
-        m_plots->clear();
-    syncKeyframes();
-    m_quality->setGait(g, m_doc->gaitError());
-    m_timeline->setFrames(g ? int(g->frames.size()) : 0, m_doc->project().gait.rate);
-    m_timeline->setFlaggedFrames(g ? QualityPanel::flaggedFrames(*g) : std::vector<int>{});
-    m_timeline->setFrame(m_doc->currentFrame());
-    syncView();
-    syncStatus();
-}
-
-// ---- dragging ----
-
-void MainWindow::onHandleMoved(RobotView::Handle h, const Eigen::Vector2d& w)
-{
-    if (m_doc->mode() == DesignMode::Ik) {
-        if (!m_doc->liveSolve())
-            return;
-        if (h == RobotView::Handle::Target)
-            m_doc->setIkTarget(w);  // supersedes the solve in flight
-        else
-            m_doc->setComTarget(w);
-        return;
-    }
-    if (h == RobotView::Handle::Target) {  // a swing keyframe at this frame: the walk regenerates while dragging
-        const QString e = m_doc->dragSwingFoot(m_doc->currentFrame(), w, m_dragGesture);
-        if (!e.isEmpty())
-            statusBar()->showMessage(e, 6000);
-        return;
-    }
-    if (h == RobotView::Handle::Com) {  // the COM height z_c: the walk regenerates while dragging, one undo step
-        static const ProjectField& height = *findProjectField(QStringLiteral("gait.com_height"));
-        Project p = m_doc->project();
-        height.set(p, w.y());
-        if (p.gait.validateFor(p.robot).empty())
-            m_doc->editField(height, w.y(), m_dragGesture);
-    }
-}
-
-void MainWindow::onHandleReleased(RobotView::Handle h, const Eigen::Vector2d& from, const Eigen::Vector2d& to)
-{
-    if (m_doc->mode() == DesignMode::Ik) {
-        if (h == RobotView::Handle::Target)
-            m_doc->moveIkTarget(from, to);
-        else
-            m_doc->moveComTarget(from, to);
-        return;
-    }
-    m_dragGesture = newGesture();  // the next drag is an undo step of its own
-    syncView();
-}
 
 void MainWindow::showShortcuts()
 {

@@ -1,9 +1,12 @@
 #pragma once
 // The designer's main window: the robot view in the middle, the panels in docks, menus, shortcuts and the status
-// bar. Thin: the work is in the document (widgets/document.h) and the widgets library.
+// bar. It builds and wires: the project is the model's (widgets/projectmodel.h), the IK playground and the walk are
+// their controllers' (ikcontroller.h, walkcontroller.h), the drawing and editing the widgets'.
 
-#include "document.h"
+#include "ikcontroller.h"
+#include "projectmodel.h"
 #include "robotview.h"
+#include "walkcontroller.h"
 
 #include <QMainWindow>
 
@@ -13,6 +16,7 @@ class QAction;
 class QActionGroup;
 class QCheckBox;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
@@ -45,7 +49,9 @@ public:
     explicit MainWindow(bool restoreLayout = true, QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    Document* document() const { return m_doc; }
+    ProjectModel* model() const { return m_model; }
+    IkController* ik() const { return m_ik; }
+    WalkController* walk() const { return m_walk; }
     RobotView* view() const { return m_view; }
     PsoPanel* psoPanel() const { return m_pso; }
     ProjectPanel* gaitPanel() const { return m_gaitPanel; }
@@ -65,8 +71,6 @@ public:
     /// Opens `path` (asking about unsaved changes first when `ask`); false and a message box on failure.
     bool openFile(const QString& path, bool ask = true);
     bool saveTo(const QString& path);
-    /// What a screenshot waits for: the first solve (IK mode) or the first walk (gait mode) done.
-    bool firstResultReady() const;
     /// View > Reset layout: the current mode's default docks, places and sizes (mainwindow_layout.cpp).
     void resetLayout();
     ReportTable* physicsTable() const { return m_physicsReport; }
@@ -79,9 +83,18 @@ protected:
 
 private:
     void buildActions();
+    void connectActions();
     void buildMenus();
     void buildToolBars();
+    QDockWidget* addDock(QWidget* w, const QString& title, const char* name, Qt::DockWidgetArea area);
     void buildDocks();
+    void buildRightDocks();
+    void buildLeftDocks();
+    void buildBottomDocks();
+    /// The view with the timeline under it, and the frame-step shortcuts.
+    void buildCentre();
+    void buildStatusBar();
+    void wireControllers();
     void applyDefaultLayout(DesignMode mode);
     /// Keeps the layout of the mode left, shows the one of `to` (the user's, else the default).
     void switchLayout(DesignMode to);
@@ -107,7 +120,9 @@ private:
     void onHandleMoved(RobotView::Handle h, const Eigen::Vector2d& w);
     void onHandleReleased(RobotView::Handle h, const Eigen::Vector2d& from, const Eigen::Vector2d& to);
 
-    Document* m_doc;
+    ProjectModel* m_model;
+    IkController* m_ik;
+    WalkController* m_walk;
     RobotView* m_view;
     Settings* m_settings;
     PsoPanel* m_pso = nullptr;
@@ -141,13 +156,12 @@ private:
     QAction *m_new, *m_open, *m_save, *m_saveAs, *m_export, *m_quit, *m_undo, *m_redo;
     QAction *m_solve, *m_live, *m_step, *m_run, *m_pause, *m_reset, *m_cancel, *m_trace, *m_comGoal;
     QAction *m_fit, *m_showLimits, *m_showWorkspace, *m_showSwarm, *m_play, *m_physics;
-    QList<QToolBar*> m_ikBars;
     QToolBar* m_ikBar = nullptr;
+    QToolBar* m_walkBar = nullptr;
     QAction* m_resetLayoutAction = nullptr;
     std::array<QByteArray, 2> m_layouts;  ///< per mode (IK, gait): the layout the user left there
     DesignMode m_layoutMode = DesignMode::Ik;
     bool m_layoutShown = false, m_firstShow = true;
-    bool m_firstSolve = false, m_firstWalk = false;
 };
 
 }  // namespace gs

@@ -20,10 +20,10 @@ namespace gs {
 
 bool MainWindow::maybeSave()
 {
-    if (!m_doc->isModified())
+    if (!m_model->isModified())
         return true;
     const auto answer = QMessageBox::warning(
-        this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(m_doc->displayName()),
+        this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(m_model->displayName()),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save)
         return save();
@@ -33,7 +33,7 @@ bool MainWindow::maybeSave()
 void MainWindow::newProject()
 {
     if (maybeSave())
-        m_doc->newProject();
+        m_model->newProject();
 }
 
 void MainWindow::open()
@@ -50,7 +50,7 @@ bool MainWindow::openFile(const QString& path, bool ask)
 {
     if (ask && !maybeSave())
         return false;
-    if (const QString e = m_doc->open(path); !e.isEmpty()) {
+    if (const QString e = m_model->open(path); !e.isEmpty()) {
         // The message names the file and the field; the open project is untouched.
         QMessageBox::warning(this, tr("Cannot open %1").arg(QFileInfo(path).fileName()), e);
         return false;
@@ -72,17 +72,17 @@ void MainWindow::importUrdf()
     UrdfImportDialog dialog(path, this);
     if (dialog.exec() != QDialog::Accepted || !dialog.result().robot)
         return;
-    std::optional<Project> next = UrdfImportDialog::reimported(m_doc->project(), *dialog.result().robot);
+    std::optional<Project> next = UrdfImportDialog::reimported(m_model->project(), *dialog.result().robot);
     if (!next && maybeSave()) {
-        m_doc->newProject();
-        next = m_doc->project();
+        m_model->newProject();
+        next = m_model->project();
         next->robot = *dialog.result().robot;
     }
     if (next)
-        m_doc->editProject(*next, tr("Import URDF"));
+        m_model->editProject(*next, tr("Import URDF"));
 }
 
-bool MainWindow::save() { return m_doc->filePath().isEmpty() ? saveAs() : saveTo(m_doc->filePath()); }
+bool MainWindow::save() { return m_model->filePath().isEmpty() ? saveAs() : saveTo(m_model->filePath()); }
 
 bool MainWindow::saveAs()
 {
@@ -97,7 +97,7 @@ bool MainWindow::saveAs()
 
 bool MainWindow::saveTo(const QString& path)
 {
-    if (const QString e = m_doc->save(path); !e.isEmpty()) {
+    if (const QString e = m_model->save(path); !e.isEmpty()) {
         QMessageBox::warning(this, tr("Cannot save"), e);
         return false;
     }
@@ -115,7 +115,7 @@ void MainWindow::exportGait()
         return;
     if (QFileInfo(path).suffix().isEmpty())
         path += QStringLiteral(".csv");
-    if (const QString e = m_doc->exportGait(path); !e.isEmpty()) {
+    if (const QString e = m_walk->exportGait(path); !e.isEmpty()) {
         QMessageBox::warning(this, tr("Cannot export"), e);
         return;
     }

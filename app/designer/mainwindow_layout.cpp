@@ -54,7 +54,7 @@ void MainWindow::buildMenus()
     file->addSeparator();
     file->addActions({m_save, m_saveAs, m_export});
     file->addAction(tr("Export for the &controller…"), this,
-                    [this] { ExportDialog::openFor(m_doc->gait(), m_doc->filePath(), this); })
+                    [this] { ExportDialog::openFor(m_walk->gait(), m_model->filePath(), this); })
         ->setObjectName(QStringLiteral("exportForController"));
     file->addSeparator();
     file->addAction(m_quit);
@@ -76,7 +76,7 @@ void MainWindow::buildMenus()
     solve->addAction(tr("&Tune the walk…"), this, [this] {  // one dialog, kept while the window lives
         auto* tuner = findChild<TuneDialog*>();
         if (!tuner)
-            tuner = new TuneDialog(m_doc, this);
+            tuner = new TuneDialog(m_walk, this);
         tuner->show();
         tuner->raise();
         tuner->activateWindow();
@@ -101,11 +101,11 @@ void MainWindow::buildToolBars()
     m_chain = new QComboBox;
     m_chain->setObjectName(QStringLiteral("chain"));
     m_chain->addItem(tr("Robot leg"), int(IkChain::RobotLeg));
-    m_chain->addItem(tr("Free 2-link arm (Fig. 5)"), int(IkChain::FreeArm));
+    m_chain->addItem(tr("Free arm (Fig. 5)"), int(IkChain::FreeArm));
     m_chain->addItem(tr("Swing leg (Fig. 6)"), int(IkChain::SwingLeg));
     m_chain->setToolTip(tr("What the IK playground solves"));
     connect(m_chain, &QComboBox::activated, this,
-            [this](int i) { m_doc->setIkChain(IkChain(m_chain->itemData(i).toInt())); });
+            [this](int i) { m_ik->setChain(IkChain(m_chain->itemData(i).toInt())); });
     ik->addWidget(m_chain);
     ik->addActions({m_comGoal, m_solve, m_live, m_step, m_run, m_pause, m_reset, m_cancel});
     ik->addSeparator();
@@ -119,13 +119,14 @@ void MainWindow::buildToolBars()
     ik->addWidget(m_tracePath);
     ik->addWidget(m_tracePoints);
     ik->addAction(m_trace);
-    m_ikBars = {ik};
     m_ikBar = ik;
     QToolBar* view = addToolBar(tr("View"));
     view->setObjectName(QStringLiteral("viewBar"));
     view->addActions({m_fit, m_showLimits, m_showWorkspace, m_showSwarm});
-    view->addSeparator();
-    view->addAction(m_physics);
+    // The walk's own: shown in the gait designer only (Solve > Try in physics works in both modes).
+    m_walkBar = addToolBar(tr("Walk"));
+    m_walkBar->setObjectName(QStringLiteral("walkBar"));
+    m_walkBar->addAction(m_physics);
 }
 
 void MainWindow::applyDefaultLayout(DesignMode mode)
@@ -165,8 +166,9 @@ void MainWindow::applyDefaultLayout(DesignMode mode)
 
 void MainWindow::syncModeWidgets(DesignMode mode)
 {
-    // Nothing of one mode in the other: the playground's tool bar and the walk's timeline.
+    // Nothing of one mode in the other: the playground's tool bar, the walk's tool bar and its timeline.
     m_ikBar->setVisible(mode == DesignMode::Ik);
+    m_walkBar->setVisible(mode == DesignMode::Gait);
     m_timeline->setVisible(mode == DesignMode::Gait);
     syncJointTable();
 }
@@ -174,15 +176,15 @@ void MainWindow::syncModeWidgets(DesignMode mode)
 void MainWindow::syncJointTable()
 {
     // The joints of what is solved: the walk's robot, or the playground's chain.
-    const IkChain chain = m_doc->ikChain();
-    const bool biped = m_doc->project().robot.type == RobotType::Biped;
-    if (m_doc->mode() == DesignMode::Gait || chain == IkChain::RobotLeg) {
+    const IkChain chain = m_ik->chain();
+    const bool biped = m_model->project().robot.type == RobotType::Biped;
+    if (m_model->mode() == DesignMode::Gait || chain == IkChain::RobotLeg) {
         m_limits->showJoints();
     } else if (chain == IkChain::SwingLeg && biped) {
         m_limits->showJoints({0, 1});  // the robot's hip and knee, which the swing leg uses
     } else {
         std::vector<JointSpec> fixed;  // the free arm's (or a stand-in leg's): not the robot's, not editable
-        if (const auto model = m_doc->ikModel())
+        if (const auto model = m_ik->model())
             for (const JointInfo& j : model->joints())
                 fixed.push_back({j.name, j.minRad, j.maxRad});
         m_limits->showJoints({}, fixed);
@@ -202,8 +204,8 @@ void MainWindow::switchLayout(DesignMode to)
 
 void MainWindow::resetLayout()
 {
-    m_layouts[int(m_doc->mode())].clear();
-    applyDefaultLayout(m_doc->mode());
+    m_layouts[int(m_model->mode())].clear();
+    applyDefaultLayout(m_model->mode());
 }
 
 void MainWindow::loadLayouts()

@@ -1,9 +1,10 @@
 #pragma once
-// Provenance of a background result: what it was computed from. The owner of the inputs (the designer's document)
-// keeps one counter per kind of input and advances it whenever that input changes; every request carries the
-// counters as they were when it was made, its result comes back with them (JobTicket), and the owner accepts the
-// result only when the counter it depends on is still the same. A result of an older project, IK model or walk is
-// never shown, whatever the lanes' timing.
+// Provenance of a background result: what it was computed from. The owners of the inputs keep one counter per
+// kind of input and advance it whenever that input changes (in the designer, the project model the project and walk
+// counters, the IK controller the playground's problem); every request carries the counters as they were when it
+// was made, its result comes back with them (JobTicket), and the owner accepts the result only when the counter it
+// depends on is still the same. A result of an older project, IK model or walk is never shown, whatever the lanes'
+// timing.
 
 #include <QtGlobal>
 

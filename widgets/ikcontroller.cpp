@@ -1,16 +1,11 @@
-#include "document.h"
+#include "ikcontroller.h"
 
 #include "base/units.h"
-#include "io/gaitfile.h"
-#include "kinematics/bipedmodel.h"
+#include "gait/walkplan.h"
 #include "kinematics/chainmodel.h"
 #include "kinematics/modelfactory.h"
 #include "kinematics/robotvalidation.h"
 #include "undocommands.h"
-
-#include <QFileInfo>
-
-#include <cmath>
 
 namespace gs {
 
@@ -41,13 +36,6 @@ std::shared_ptr<const KinematicModel> chainFor(IkChain chain, const RobotDescrip
     return std::make_shared<ChainModel>(c);
 }
 
-/// Whether the IK playground's problem differs between two walks' parameters: its solver settings, and the goal's
-/// torso pitch and weights (a walk-only edit, a step length or a period, leaves the playground as it is).
-bool ikInputsDiffer(const GaitParameters& a, const GaitParameters& b)
-{
-    return !(a.ik == b.ik) || !(a.weights == b.weights) || a.torsoPitch != b.torsoPitch;
-}
-
 Eigen::Vector2d defaultTarget(IkChain chain)
 {
     return chain == IkChain::RobotLeg ? Eigen::Vector2d(0.05, 0.02) : Eigen::Vector2d(0.06, 0.04);
@@ -55,178 +43,52 @@ Eigen::Vector2d defaultTarget(IkChain chain)
 
 }  // namespace
 
-Document::Document(QObject* parent)
+IkController::IkController(ProjectModel* model, QObject* parent)
     : QObject(parent)
-    , m_project(defaultProject())
-    , m_saved(m_project)
+    , m_model(model)
 {
-    connect(&m_solves, &SolveJobs::finished, this, &Document::onSolved);
-    connect(&m_solves, &SolveJobs::snapshot, this, &Document::onSnapshot);
-    connect(&m_gaits, &GaitJobs::finished, this, &Document::onGait);
-    connect(&m_gaits, &GaitJobs::progress, this, [this](const JobTicket& t, int done, int total) {
-        if (t.from.walk == m_rev.walk)
-            Q_EMIT gaitProgress(done, total);
-    });
-    connect(&m_undo, &QUndoStack::indexChanged, this, &Document::notifyModified);
-    connect(&m_sims, &SimJobs::progress, this, [this](const JobTicket& t, int done, int total) {
-        if (t.from.walk == m_rev.walk)
-            Q_EMIT simulationProgress(done, total);
-    });
-    connect(&m_sims, &SimJobs::finished, this, &Document::onSimulated);
-    rebuildIkModel();
+    connect(&m_solves, &SolveJobs::finished, this, &IkController::onSolved);
+    connect(&m_solves, &SolveJobs::snapshot, this, &IkController::onSnapshot);
+    connect(model, &ProjectModel::projectChanged, this, &IkController::onProjectChanged);
+    connect(model, &ProjectModel::modeChanged, this, &IkController::onModeChanged);
+    rebuildModel();
 }
 
-Document::~Document() = default;
+IkController::~IkController() = default;
 
-QString Document::displayName() const
+void IkController::onProjectChanged(const ProjectChange& change)
 {
-    if (!m_project.name.trimmed().isEmpty())
-        return m_project.name;
-    if (!m_path.isEmpty())
-        return QFileInfo(m_path).fileName();
-    return tr("untitled");
-}
-
-void Document::notifyModified()
-{
-    const bool modified = isModified();
-    if (modified != m_wasModified) {
-        m_wasModified = modified;
-        Q_EMIT modifiedChanged(modified);
-    }
-}
-
-void Document::setProject(const Project& project)
-{
-    const bool robotChanged = !(project.robot == m_project.robot);
-    const bool walkChanged = robotChanged || !(project.gait == m_project.gait);
-    const bool ikChanged = robotChanged || ikInputsDiffer(project.gait, m_project.gait);
+    if (!change.ik)
+        return;  // a walk-only edit leaves the playground as it is
     const bool wasStepping = m_stepping;
-    m_project = project;
-    ++m_rev.project;
-    if (walkChanged) {
-        ++m_rev.walk;
-        dropSimulation();
-    }
-    if (robotChanged)
-        rebuildIkModel();
-    else if (ikChanged) {
-        newIkProblem();
+    if (change.robot) {
+        rebuildModel();
+    } else {
+        newProblem();
         updateGoal();
     }
-    Q_EMIT projectChanged();
-    notifyModified();
-    if (ikChanged && m_mode == DesignMode::Ik) {
-        if (wasStepping)
-            startStepping();  // a new swarm with the new settings, shown before it moves
-        else if (m_live)
-            solve();
-    }
-    if (walkChanged)
-        regenerate();  // the walk follows every edit of it, in both modes (the plots and the timeline show it)
+    if (m_model->mode() != DesignMode::Ik)
+        return;  // solved when the playground is shown again (onModeChanged)
+    if (wasStepping)
+        startStepping();  // a new swarm with the new settings, shown before it moves
+    else if (m_live)
+        solve();
 }
 
-void Document::editField(const ProjectField& field, double value, quint64 gesture)
+void IkController::onModeChanged(DesignMode mode)
 {
-    const double before = field.get(m_project);
-    if (value == before)
-        return;
-    m_undo.push(new FieldEdit(this, {{field, before, value}}, gesture));
-}
-
-void Document::addKeyframe(const SwingKeyframe& keyframe)
-{
-    m_undo.push(new KeyframeEdit(this, int(m_project.gait.keyframes.size()), std::nullopt, keyframe, 0));
-}
-
-void Document::deleteKeyframe(int index)
-{
-    m_undo.push(new KeyframeEdit(this, index, m_project.gait.keyframes.at(size_t(index)), std::nullopt, 0));
-}
-
-void Document::editProject(const Project& after, const QString& text)
-{
-    if (after == m_project)
-        return;
-    std::vector<FieldEdit::Change> changes;
-    Project p = m_project;
-    for (const ProjectField& f : projectFields())
-        if (const double a = f.get(after), b = f.get(m_project); a != b) {
-            changes.push_back({f, b, a});
-            f.set(p, a);
-        }
-    if (p == after) {  // fields alone: each one's old and new value, nothing else
-        const QString own = changes.size() == 1 ? QString() : text;  // one field: the History says the change
-        m_undo.push(new FieldEdit(this, std::move(changes), 0, own));
-    } else {
-        m_undo.push(new ProjectReplace(this, m_project, after, text));
-    }
-}
-
-void Document::newProject()
-{
-    m_undo.clear();
-    m_path.clear();
-    m_saved = defaultProject();
-    setProject(m_saved);
-    Q_EMIT filePathChanged(m_path);
-}
-
-QString Document::open(const QString& path)
-{
-    const ProjectLoad l = loadProjectFile(path);
-    if (!l.project)
-        return l.error;
-    m_undo.clear();
-    m_path = path;
-    m_saved = *l.project;
-    setProject(*l.project);
-    Q_EMIT filePathChanged(m_path);
-    return QString();
-}
-
-QString Document::save(const QString& path)
-{
-    if (const QString e = saveProjectFile(m_project, path); !e.isEmpty())
-        return e;
-    m_path = path;
-    m_saved = m_project;
-    m_undo.setClean();
-    notifyModified();
-    Q_EMIT filePathChanged(m_path);
-    return QString();
-}
-
-QString Document::exportGait(const QString& path) const
-{
-    if (!m_gait)
-        return tr("%1: no walk to export (%2)")
-            .arg(path, m_gaitError.isEmpty() ? tr("not generated yet") : m_gaitError);
-    return saveGait(*m_gait, path);
-}
-
-void Document::setMode(DesignMode mode)
-{
-    if (mode == m_mode)
-        return;
-    m_mode = mode;
-    Q_EMIT modeChanged(mode);
     if (mode == DesignMode::Ik && !m_result)
         solve();
-    if (mode == DesignMode::Gait && !m_gait && !generating())
-        regenerate();
 }
 
-// ---- IK ----
-
-QString Document::ikPoint() const
+QString IkController::point() const
 {
     return m_chain == IkChain::RobotLeg ? QStringLiteral("swing_foot") : QStringLiteral("tip");
 }
 
-void Document::newIkProblem()
+void IkController::newProblem()
 {
-    ++m_rev.ikModel;
+    ++m_problem;
     m_solves.cancel();  // whatever it still delivers was computed for the old problem
     m_tracing = m_stepping = false;
     m_result.reset();
@@ -234,46 +96,48 @@ void Document::newIkProblem()
     m_snapshots.clear();
 }
 
-void Document::rebuildIkModel()
+void IkController::rebuildModel()
 {
-    if (!validate(m_project.robot).empty()) {
+    const RobotDescription& robot = m_model->project().robot;
+    if (!validate(robot).empty()) {
         m_ikModel.reset();
     } else if (m_chain == IkChain::RobotLeg) {
-        if (m_project.robot.type == RobotType::Biped)
-            m_ikModel = makeModel(m_project.robot, Side::Left);
+        if (robot.type == RobotType::Biped)
+            m_ikModel = makeModel(robot, Side::Left);
         else
-            m_ikModel = makeModel(m_project.robot);
+            m_ikModel = makeModel(robot);
     } else {
-        m_ikModel = chainFor(m_chain, m_project.robot);
+        m_ikModel = chainFor(m_chain, robot);
     }
-    newIkProblem();
+    newProblem();
     m_trace.clear();
     updateGoal();
-    Q_EMIT ikSetupChanged();
+    Q_EMIT setupChanged();
 }
 
-void Document::setIkChain(IkChain chain)
+void IkController::setChain(IkChain chain)
 {
     if (chain == m_chain)
         return;
     m_chain = chain;
     m_target = defaultTarget(chain);
-    rebuildIkModel();
-    Q_EMIT ikTargetChanged();
+    rebuildModel();
+    Q_EMIT targetChanged();
     solve();
 }
 
-void Document::updateGoal()
+void IkController::updateGoal()
 {
     m_goal = IkGoal{};
-    const bool robotPoint = m_ikModel && m_ikModel->pointIndex(ikPoint()) >= 0;
-    m_goal.points.push_back({robotPoint ? ikPoint() : QStringLiteral("tip"), m_target});
+    const bool robotPoint = m_ikModel && m_ikModel->pointIndex(point()) >= 0;
+    m_goal.points.push_back({robotPoint ? point() : QStringLiteral("tip"), m_target});
     if (m_chain == IkChain::RobotLeg && robotPoint) {
         if (m_comGoal)
             m_goal.points.push_back({QStringLiteral("com"), m_comTarget});
         // As every frame of a walk is posed: the torso upright and the swing sole level, with the walk's weights.
-        const GaitWeights& w = m_project.gait.weights;
-        m_goal.angles = {{QStringLiteral("torso_pitch"), m_project.gait.torsoPitch, w.torso},
+        const GaitParameters& gait = m_model->project().gait;
+        const GaitWeights& w = gait.weights;
+        m_goal.angles = {{QStringLiteral("torso_pitch"), gait.torsoPitch, w.torso},
                          {QStringLiteral("swing_sole"), 0.0, w.sole}};
         // And, as a walk's first frame, a slight pull toward a symmetric crouch: of the poses that reach the target,
         // the swarm keeps a natural one (the pull never decides convergence).
@@ -282,52 +146,53 @@ void Document::updateGoal()
     }
 }
 
-void Document::setIkTarget(const Eigen::Vector2d& target)
+void IkController::setTarget(const Eigen::Vector2d& target)
 {
     m_target = target;
     updateGoal();
-    Q_EMIT ikTargetChanged();
+    Q_EMIT targetChanged();
     if (m_live)
         solve();
 }
 
-void Document::moveIkTarget(const Eigen::Vector2d& from, const Eigen::Vector2d& to)
+void IkController::moveTarget(const Eigen::Vector2d& from, const Eigen::Vector2d& to)
 {
-    m_undo.push(new TargetMoveCommand(this, TargetMoveCommand::Point, from, to));
+    m_model->undoStack()->push(new TargetMoveCommand(this, TargetMoveCommand::Point, from, to));
 }
 
-void Document::setComGoal(bool on)
+void IkController::setComGoal(bool on)
 {
     if (on == m_comGoal)
         return;
     m_comGoal = on;
-    newIkProblem();
+    newProblem();
     updateGoal();
-    Q_EMIT ikSetupChanged();
+    Q_EMIT setupChanged();
     solve();
 }
 
-void Document::setComTarget(const Eigen::Vector2d& target)
+void IkController::setComTarget(const Eigen::Vector2d& target)
 {
     m_comTarget = target;
     updateGoal();
-    Q_EMIT ikTargetChanged();
+    Q_EMIT targetChanged();
     if (m_live && m_comGoal)
         solve();
 }
 
-void Document::moveComTarget(const Eigen::Vector2d& from, const Eigen::Vector2d& to)
+void IkController::moveComTarget(const Eigen::Vector2d& from, const Eigen::Vector2d& to)
 {
-    m_undo.push(new TargetMoveCommand(this, TargetMoveCommand::Com, from, to));
+    m_model->undoStack()->push(new TargetMoveCommand(this, TargetMoveCommand::Com, from, to));
 }
 
-SolveRequest Document::request() const
+SolveRequest IkController::request() const
 {
     SolveRequest r;
     r.model = m_ikModel;
-    r.settings = m_project.gait.ik;
+    r.settings = m_model->project().gait.ik;
     r.goal = m_goal;
-    r.from = m_rev;
+    r.from = m_model->revision();
+    r.from.ikModel = m_problem;
     // From the last pose (a drag moves the leg, it does not jump to another branch of the solution), else from the
     // crouch a walk starts in.
     if (m_result && m_result->angles.size() == m_ikModel->dof() && m_result->angles.allFinite())
@@ -337,7 +202,7 @@ SolveRequest Document::request() const
     return r;
 }
 
-void Document::solve()
+void IkController::solve()
 {
     if (!m_ikModel) {
         Q_EMIT message(tr("The robot has errors: fix them in the robot panel before solving."));
@@ -350,7 +215,7 @@ void Document::solve()
     Q_EMIT solveStarted();
 }
 
-void Document::startStepping()
+void IkController::startStepping()
 {
     if (!m_ikModel)
         return;
@@ -365,7 +230,7 @@ void Document::startStepping()
     Q_EMIT solveStarted();
 }
 
-void Document::step()
+void IkController::step()
 {
     if (!m_stepping || !m_solves.pending())
         startStepping();
@@ -373,7 +238,7 @@ void Document::step()
         m_solves.step();
 }
 
-void Document::run()
+void IkController::run()
 {
     if (m_stepping && m_solves.pending())
         m_solves.runFreely();
@@ -381,32 +246,30 @@ void Document::run()
         solve();
 }
 
-void Document::pause()
+void IkController::pause()
 {
     if (m_stepping)
         m_solves.pause();
 }
 
-void Document::cancel()
+void IkController::cancel()
 {
     m_tracing = false;
     m_solves.stop();  // the partial best is worth showing
-    m_gaits.stop();
-    cancelSimulation();
 }
 
-void Document::onSnapshot(const JobTicket& t, const SwarmSnapshot& s)
+void IkController::onSnapshot(const JobTicket& t, const SwarmSnapshot& s)
 {
-    if (t.from.ikModel != m_rev.ikModel)
+    if (t.from.ikModel != m_problem)
         return;
     m_snapshot = s;
     m_snapshots.push_back(s);
     Q_EMIT snapshotChanged();
 }
 
-void Document::onSolved(const JobTicket& t, const IkResult& r)
+void IkController::onSolved(const JobTicket& t, const IkResult& r)
 {
-    if (t.from.ikModel != m_rev.ikModel)
+    if (t.from.ikModel != m_problem)
         return;  // computed for a model or goal that is no longer there
     m_result = r;
     m_resultRev = t.from.ikModel;
@@ -422,7 +285,7 @@ void Document::onSolved(const JobTicket& t, const IkResult& r)
     Q_EMIT solveFinished();
 }
 
-Eigen::VectorXd Document::ikPose() const
+Eigen::VectorXd IkController::pose() const
 {
     if (m_result && m_result->angles.size() > 0)
         return m_result->angles;
@@ -431,11 +294,11 @@ Eigen::VectorXd Document::ikPose() const
     return m_ikModel ? Eigen::VectorXd(Eigen::VectorXd::Zero(m_ikModel->dof())) : Eigen::VectorXd();
 }
 
-void Document::adoptPose(const Eigen::VectorXd& q)
+void IkController::adoptPose(const Eigen::VectorXd& q)
 {
     if (m_chain != IkChain::RobotLeg) {
         m_chain = IkChain::RobotLeg;
-        rebuildIkModel();
+        rebuildModel();
     }
     if (!m_ikModel || q.size() != m_ikModel->dof() || !q.allFinite()) {
         Q_EMIT message(tr("The captured pose has %1 angles; the robot has %2 joints")
@@ -446,7 +309,7 @@ void Document::adoptPose(const Eigen::VectorXd& q)
     m_solves.cancel();  // the solve in flight must not land over the captured pose
     m_stepping = m_tracing = false;
     const KinematicModel::Pose pose = m_ikModel->pose(q);
-    m_target = pose.point(*m_ikModel, ikPoint());
+    m_target = pose.point(*m_ikModel, point());
     updateGoal();
     IkResult r;
     r.status = StopReason::Converged;  // the goal is where the captured foot is: reached by construction
@@ -455,15 +318,15 @@ void Document::adoptPose(const Eigen::VectorXd& q)
     for (const PointTarget& t : m_goal.points)
         r.achieved.push_back(pose.point(*m_ikModel, t.point));
     m_result = r;
-    m_resultRev = m_rev.ikModel;
+    m_resultRev = m_problem;
     m_snapshot.reset();
-    Q_EMIT ikSetupChanged();
-    Q_EMIT ikTargetChanged();
+    Q_EMIT setupChanged();
+    Q_EMIT targetChanged();
     Q_EMIT solveFinished();
-    setMode(DesignMode::Ik);
+    m_model->setMode(DesignMode::Ik);
 }
 
-void Document::trace(TracePath path, int points)
+void IkController::trace(TracePath path, int points)
 {
     if (!m_ikModel || points < 2)
         return;
@@ -472,13 +335,14 @@ void Document::trace(TracePath path, int points)
     const Eigen::Vector2d start =
         m_chain == IkChain::RobotLeg ? Eigen::Vector2d(-0.04, 0.0) : Eigen::Vector2d(-0.06, 0.02);
     const Eigen::Vector2d end = m_target;
+    const double lift = m_model->project().gait.liftHeight;
     for (int i = 0; i < points; ++i) {
         const double s = double(i) / (points - 1);
         Eigen::Vector2d p = start + s * (end - start);
         if (path == TracePath::SwingArc)  // the walk's swing: minimum-jerk forward, a lift that peaks halfway
             p = {start.x() + (end.x() - start.x()) * minimumJerk(s),
                  start.y() + (end.y() - start.y()) * s +
-                     m_project.gait.liftHeight * (s <= 0.5 ? minimumJerk(2 * s) : minimumJerk(2 - 2 * s))};
+                     lift * (s <= 0.5 ? minimumJerk(2 * s) : minimumJerk(2 - 2 * s))};
         m_tracePath.push_back(p);
     }
     m_traceNext = 0;
@@ -487,7 +351,7 @@ void Document::trace(TracePath path, int points)
     nextTracePoint();
 }
 
-void Document::nextTracePoint()
+void IkController::nextTracePoint()
 {
     if (m_traceNext >= m_tracePath.size()) {
         m_tracing = false;
@@ -496,14 +360,14 @@ void Document::nextTracePoint()
     }
     m_target = m_tracePath[m_traceNext++];
     updateGoal();
-    Q_EMIT ikTargetChanged();
+    Q_EMIT targetChanged();
     SolveRequest r = request();
     if (!m_trace.empty())
         r.warmStart = m_trace.back();  // each pose from the previous one, as the walk does
     m_solves.start(r);
 }
 
-void Document::clearTrace()
+void IkController::clearTrace()
 {
     m_trace.clear();
     Q_EMIT solveFinished();

@@ -1,26 +1,80 @@
-// The document's walk and its physics check (document.h): regeneration, the swing-foot keyframes dragged in the
-// view, and the physics run, each accepted only for the walk revision it was made from.
+// The walk controller (walkcontroller.h): regeneration, the handles dragged in the view (swing-foot keyframes, the
+// COM height), and the physics run, each accepted only for the walk revision it was made from.
 
-#include "document.h"
+#include "walkcontroller.h"
 
 #include "gait/walkplan.h"
-#include "undocommands.h"
+#include "io/gaitfile.h"
 
 #include <cmath>
 
 namespace gs {
 
+WalkController::WalkController(ProjectModel* model, QObject* parent)
+    : QObject(parent)
+    , m_model(model)
+{
+    connect(&m_gaits, &GaitJobs::finished, this, &WalkController::onGait);
+    connect(&m_gaits, &GaitJobs::progress, this, [this](const JobTicket& t, int done, int total) {
+        if (t.from.walk == m_model->revision().walk)
+            Q_EMIT gaitProgress(done, total);
+    });
+    connect(&m_sims, &SimJobs::progress, this, [this](const JobTicket& t, int done, int total) {
+        if (t.from.walk == m_model->revision().walk)
+            Q_EMIT simulationProgress(done, total);
+    });
+    connect(&m_sims, &SimJobs::finished, this, &WalkController::onSimulated);
+    connect(model, &ProjectModel::projectChanged, this, &WalkController::onProjectChanged);
+    connect(model, &ProjectModel::modeChanged, this, [this](DesignMode mode) {
+        if (mode == DesignMode::Gait && !m_gait && !generating())
+            regenerate();
+    });
+}
+
+void WalkController::onProjectChanged(const ProjectChange& change)
+{
+    if (!change.walk)
+        return;
+    dropSimulation();
+    regenerate();  // the walk follows every edit of it, in both modes (the plots and the timeline show it)
+}
+
+void WalkController::cancel()
+{
+    m_gaits.stop();
+    cancelSimulation();
+}
+
+QString WalkController::exportGait(const QString& path) const
+{
+    if (!m_gait)
+        return tr("%1: no walk to export (%2)")
+            .arg(path, m_gaitError.isEmpty() ? tr("not generated yet") : m_gaitError);
+    return saveGait(*m_gait, path);
+}
+
+QString WalkController::dragComHeight(double height, quint64 gesture)
+{
+    static const ProjectField& field = *findProjectField(QStringLiteral("gait.com_height"));
+    Project p = m_model->project();
+    field.set(p, height);
+    if (const FieldErrors e = p.gait.validateFor(p.robot); !e.empty())
+        return formatErrors(e);
+    m_model->editField(field, height, gesture);
+    return QString();
+}
+
 // ---- the walk ----
 
-void Document::regenerate()
+void WalkController::regenerate()
 {
-    m_gaits.start(m_rev, m_project.robot, m_project.gait);
+    m_gaits.start(m_model->revision(), m_model->project().robot, m_model->project().gait);
     Q_EMIT gaitStarted();
 }
 
-void Document::onGait(const JobTicket& t, const GaitOutcome& o)
+void WalkController::onGait(const JobTicket& t, const GaitOutcome& o)
 {
-    if (t.from.walk != m_rev.walk)
+    if (t.from.walk != m_model->revision().walk)
         return;  // the walk of an older robot or older parameters
     m_gaitRev = t.from.walk;
     if (o.gait) {
@@ -41,15 +95,16 @@ void Document::onGait(const JobTicket& t, const GaitOutcome& o)
     }
 }
 
-QString Document::dragSwingFoot(int frame, const Eigen::Vector2d& point, quint64 gesture, bool everyStep)
+QString WalkController::dragSwingFoot(int frame, const Eigen::Vector2d& point, quint64 gesture, bool everyStep)
 {
     if (!m_gait || frame < 0 || frame >= int(m_gait->frames.size()))
         return tr("no walk at frame %1").arg(frame);
-    const WalkPlan plan(planInputs(m_project.robot, m_project.gait));
+    const Project& project = m_model->project();
+    const WalkPlan plan(planInputs(project.robot, project.gait));
     const std::optional<SwingKeyframe> k = plan.keyframeThrough(m_gait->frames[size_t(frame)].time, point, everyStep);
     if (!k)
         return tr("frame %1 is in double support: both feet are down, there is no swing to shape").arg(frame);
-    Project p = m_project;
+    Project p = project;
     std::vector<SwingKeyframe>& keys = p.gait.keyframes;
     const int i = findKeyframe(keys, k->step, k->phase);
     if (i >= 0)
@@ -58,31 +113,32 @@ QString Document::dragSwingFoot(int frame, const Eigen::Vector2d& point, quint64
         keys.push_back(*k);
     if (const FieldErrors e = p.gait.validateFor(p.robot); !e.empty())
         return formatErrors(e);
-    if (i >= 0 && keys[size_t(i)] == m_project.gait.keyframes[size_t(i)])
+    if (i >= 0 && keys[size_t(i)] == project.gait.keyframes[size_t(i)])
         return QString();  // where it already is
     if (i >= 0)
-        m_undo.push(new KeyframeEdit(this, i, m_project.gait.keyframes[size_t(i)], *k, gesture));
+        m_model->setKeyframe(i, *k, gesture);
     else
-        m_undo.push(new KeyframeEdit(this, int(keys.size()) - 1, std::nullopt, *k, gesture));
+        m_model->addKeyframe(*k, gesture);
     return QString();
 }
 
-std::vector<std::pair<int, int>> Document::keyframeFrames() const
+std::vector<std::pair<int, int>> WalkController::keyframeFrames() const
 {
     std::vector<std::pair<int, int>> out;
-    const std::vector<SwingKeyframe>& keys = m_project.gait.keyframes;
+    const Project& project = m_model->project();
+    const std::vector<SwingKeyframe>& keys = project.gait.keyframes;
     if (keys.empty())
         return out;
-    const WalkPlan plan(planInputs(m_project.robot, m_project.gait));
-    const double rate = m_project.gait.rate;
+    const WalkPlan plan(planInputs(project.robot, project.gait));
+    const double rate = project.gait.rate;
     for (size_t i = 0; i < keys.size(); ++i)
-        for (int step = 1; step <= m_project.gait.steps; ++step)
+        for (int step = 1; step <= project.gait.steps; ++step)
             if (keys[i].step == step || keys[i].step == SwingKeyframe::kEveryStep)
                 out.push_back({int(std::lround(plan.timeAt(step, keys[i].phase) * rate)), int(i)});
     return out;
 }
 
-void Document::simulate()
+void WalkController::simulate()
 {
     m_sim.reset();
     m_simError.clear();
@@ -103,13 +159,13 @@ void Document::simulate()
         Q_EMIT simulationFinished();
         return;
     }
-    Revision from = m_rev;
+    Revision from = m_model->revision();
     from.walk = m_gaitRev;  // the walk simulated is the one stored (current: nothing is being generated)
     m_sims.start(from, *m_gait);
     Q_EMIT simulationStarted();
 }
 
-void Document::cancelSimulation()
+void WalkController::cancelSimulation()
 {
     if (m_simulateWhenReady) {
         m_simulateWhenReady = false;
@@ -119,7 +175,7 @@ void Document::cancelSimulation()
     m_sims.stop();  // it reports how far it got, and is shown as cancelled (onSimulated)
 }
 
-void Document::dropSimulation()
+void WalkController::dropSimulation()
 {
     const bool had = m_sim || simulating();
     m_sims.cancel();
@@ -132,9 +188,9 @@ void Document::dropSimulation()
     Q_EMIT simulationFinished();
 }
 
-void Document::onSimulated(const JobTicket& t, const SimOutcome& o)
+void WalkController::onSimulated(const JobTicket& t, const SimOutcome& o)
 {
-    if (t.from.walk != m_rev.walk)
+    if (t.from.walk != m_model->revision().walk)
         return;  // a run of an older walk
     m_sim.reset();
     m_simError = o.error;
@@ -151,7 +207,7 @@ void Document::onSimulated(const JobTicket& t, const SimOutcome& o)
     Q_EMIT simulationFinished();
 }
 
-void Document::setCurrentFrame(int frame)
+void WalkController::setCurrentFrame(int frame)
 {
     const int n = m_gait ? int(m_gait->frames.size()) : 0;
     frame = std::clamp(frame, 0, std::max(0, n - 1));
