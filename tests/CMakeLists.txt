@@ -76,6 +76,7 @@ target_compile_definitions(tst_designer PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gai
 gaitswarm_test(tst_provenance LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_designer)
 # Undo as actions: field, keyframe and joint-limit commands, gestures, 1000 random edits undone and redone.
 gaitswarm_test(tst_undo LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_widgets)
+gaitswarm_test(tst_projectmodel LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_widgets)
 # The window's layout at 1366x768 and 1920x1080, per mode (offscreen).
 gaitswarm_test(tst_layout LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_designer)
 
@@ -86,7 +87,7 @@ add_test(NAME install_into_destdir
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 set_tests_properties(install_into_destdir PROPERTIES LABELS cli)
 # The designer's robot panel on a real pseudo-terminal.
-gaitswarm_test(tst_linkpanel LABELS gui SOURCES support/pty.h support/fakeservo.h support/designerparts.h LIBS gaitswarm_widgets util)
+gaitswarm_test(tst_linkpanel LABELS gui SOURCES support/pty.h support/fakeservo.h support/designerparts.h LIBS gaitswarm_designer util)
 # File > Import URDF...'s dialog, real widgets offscreen.
 gaitswarm_test(tst_urdfdialog LABELS gui LIBS gaitswarm_widgets)
 # The designer's plots (QCustomPlot) as real widgets, once at the normal scale and once at a device pixel ratio of 2.

@@ -14,6 +14,7 @@
 #include <QAbstractItemModelTester>
 #include <QApplication>
 #include <QComboBox>
+#include <QDebug>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
@@ -482,6 +483,39 @@ private Q_SLOTS:
         QVERIFY(bad.waitForFinished(60000));
         QCOMPARE(bad.exitCode(), 2);
         QVERIFY(bad.readAllStandardError().contains("--mode walk"));
+    }
+
+    void screenshotsWaitForWhatTheyShow()
+    {
+        // The harness moves on the controllers' signals: the stepped swarm is drawn after its iterations (its best in
+        // red, the view alone filling the window's width), and --physics draws the simulated robot over the plan.
+        QTemporaryDir dir;
+        const auto shoot = [&](const QString& name, QStringList args) {
+            const QString png = dir.filePath(name);
+            QProcess run;
+            run.start(QStringLiteral(GAITSWARM_DESIGNER), QStringList{QStringLiteral("--screenshot"), png} + args);
+            if (!run.waitForFinished(60000) || run.exitCode() != 0)
+                qWarning() << run.readAllStandardError();
+            return QImage(png);
+        };
+        const QImage swarm =
+            shoot(QStringLiteral("swarm.png"),
+                  {QStringLiteral("--chain"), QStringLiteral("free-arm"), QStringLiteral("--target"),
+                   QStringLiteral("0.09,0.12"), QStringLiteral("--swarm"), QStringLiteral("8"),
+                   QStringLiteral("--view-only"), QStringLiteral("--size"), QStringLiteral("900x700")});
+        QCOMPARE(swarm.width(), 900);  // no dock beside the view
+        QVERIFY2(swarm.height() >= 550, qPrintable(QString::number(swarm.height())));
+        QVERIFY(countColour(swarm, qRgb(215, 40, 40)) > 50);  // the swarm's best
+        const QStringList walk = {QStringLiteral("--mode"), QStringLiteral("gait"), QStringLiteral("--frame"),
+                                  QStringLiteral("150"), QStringLiteral("--view-only")};
+        const QImage plan = shoot(QStringLiteral("plan.png"), walk);
+        const QImage physics = shoot(QStringLiteral("physics.png"), walk + QStringList{QStringLiteral("--physics")});
+        QVERIFY(!plan.isNull() && plan.size() == physics.size());
+        int differ = 0;
+        for (int y = 0; y < plan.height(); ++y)
+            for (int x = 0; x < plan.width(); ++x)
+                differ += plan.pixel(x, y) != physics.pixel(x, y);
+        QVERIFY2(differ > 1000, qPrintable(QString::number(differ)));  // the green ghost of the simulated robot
     }
 
     void withoutADisplayItSaysSo()

@@ -1,5 +1,7 @@
-// The designer's robot panel on a real pseudo-terminal: connect, play the walk, the emergency stop, live mode.
+// The designer's robot panel on a real pseudo-terminal: connect, play the walk, the emergency stop, live mode, and
+// a capture shown in the window's IK playground.
 
+#include "mainwindow.h"
 #include "robotlinkpanel.h"
 #include "support/designerparts.h"
 #include "support/fakeservo.h"
@@ -194,6 +196,42 @@ private Q_SLOTS:
             QCOMPARE(double(counts), want);
         }
         QVERIFY(panel.log()->toPlainText().contains(QLatin1String("the normal stop first")));
+    }
+
+    void captureInTheWindowShowsThePoseInThePlayground()
+    {
+        // Capture in the designer: the robot's present pose (AX-12 counts on a pty) becomes the IK playground's
+        // result, the window switches to the playground, and the target moves to where that pose puts the foot.
+        MainWindow w(false);
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        doc.model->setMode(DesignMode::Gait);
+        const RobotDescription robot = doc.model->project().robot;
+        Eigen::VectorXd pose(6);
+        pose << 20, -75, 12, -30, -5, -44;
+        pose *= M_PI / 180;
+        test::Pty pty;
+        test::FakeServo fake(pty, LinkProtocol::Dxl1);
+        standAt(fake, robot, pose);
+        fake.start();
+        RobotLinkPanel* panel = w.linkPanel();
+        panel->port()->setCurrentText(pty.slavePath());
+        panel->protocol()->setCurrentText(QStringLiteral("dxl1"));
+        panel->connectOrDisconnect();
+        QTRY_COMPARE_WITH_TIMEOUT(panel->streamer()->state(), LinkState::Idle, 5000);
+        panel->capture();
+        QTRY_VERIFY_WITH_TIMEOUT(doc.model->mode() == DesignMode::Ik, 5000);
+        QCOMPARE(doc.ik->chain(), IkChain::RobotLeg);
+        QVERIFY(doc.ik->result().has_value());
+        const Eigen::VectorXd& q = doc.ik->result()->angles;
+        for (int j = 0; j < 6; ++j)  // within half an AX-12 count (300/1023 degrees)
+            QVERIFY2(std::abs(q[j] - pose[j]) * 180 / M_PI <= 0.5 * 300.0 / 1023 + 1e-9,
+                     qPrintable(QString::number(j)));
+        const auto model = doc.ik->model();
+        const Eigen::Vector2d foot = model->pose(q).point(*model, QStringLiteral("swing_foot"));
+        QVERIFY((doc.ik->target() - foot).norm() < 1e-12);
+        panel->connectOrDisconnect();
+        QTRY_COMPARE_WITH_TIMEOUT(panel->streamer()->state(), LinkState::Closed, 5000);
     }
 
     void closingTheWindowWhileStreamingAsksAndStopsNormally()
