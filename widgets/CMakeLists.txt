@@ -12,7 +12,7 @@ qt_add_library(gaitswarm_widgets STATIC
     walkcontroller.h walkcontroller.cpp
     undocommands.h undocommands.cpp gesture.h
     projectfield.h projectfield.cpp
-    robotview.h robotview.cpp
+    robotview.h robotview.cpp robotview_paint.cpp
     fieldform.h fieldform.cpp
     projectpanel.h projectpanel.cpp
     jointlimitsmodel.h jointlimitsmodel.cpp

@@ -10,10 +10,8 @@
 namespace gs {
 
 namespace {
-QPointF at(const QTransform& t, const Eigen::Vector2d& v) { return t.map(QPointF(v.x(), v.y())); }
-}  // namespace
 
-namespace {
+QPointF at(const QTransform& t, const Eigen::Vector2d& v) { return t.map(QPointF(v.x(), v.y())); }
 
 void polyline(QPainter& p, const QTransform& t, const KinematicModel& m, const KinematicModel::Pose& pose,
               std::initializer_list<const char*> names)
@@ -59,26 +57,13 @@ void paintPose(QPainter& p, const KinematicModel& model, const KinematicModel::P
     p.restore();
 }
 
-QImage renderGait(const Gait& gait, QSize size, int every)
-{
-    QImage img(size, QImage::Format_ARGB32_Premultiplied);
-    img.fill(Qt::white);
-    if (gait.frames.empty())
-        return img;
-    QPainter p(&img);
-    p.setRenderHint(QPainter::Antialiasing);
-    const int w = size.width(), h = size.height();
-    const int figureH = int(h * 0.62);
-    const BipedDescription& b = gait.robot.biped;
-    double xmin = 1e9, xmax = -1e9;
-    for (const GaitFrame& f : gait.frames) {
-        xmin = std::min(xmin, f.supportMin);
-        xmax = std::max(xmax, f.supportMax);
-    }
-    const double height = b.torso.length + b.thigh.length + b.shank.length + b.foot.ankleHeight;
-    const double groundY = figureH - 10;
+namespace {
 
-    // A film strip: each drawn frame in its own slot, centred on its COM, one scale for all.
+/// The upper part: each drawn frame in its own slot, centred on its COM, one scale for all, standing on `groundY`.
+void paintFilmStrip(QPainter& p, const Gait& gait, int every, int w, int figureH, double groundY)
+{
+    const BipedDescription& b = gait.robot.biped;
+    const double height = b.torso.length + b.thigh.length + b.shank.length + b.foot.ankleHeight;
     p.setPen(QPen(QColor(120, 120, 120), 1));
     p.drawLine(0, int(groundY), w, int(groundY));
     const int step = std::max(1, every);
@@ -103,9 +88,16 @@ QImage renderGait(const Gait& gait, QSize size, int every)
         p.drawText(QRectF(10 + double(s) * slot, groundY + 1, slot, 14), Qt::AlignCenter,
                    QString::number(f.time, 'f', 1));
     }
+}
 
-    // Lower panel: x over time (support polygon band, COM reference and achieved, ZMP).
-    const QRectF panel(50, figureH + 20, w - 70, h - figureH - 45);
+/// The lower part: x over time in `panel` (support polygon band, COM reference and achieved, ZMP).
+void paintXOverTime(QPainter& p, const Gait& gait, const QRectF& panel)
+{
+    double xmin = 1e9, xmax = -1e9;
+    for (const GaitFrame& f : gait.frames) {
+        xmin = std::min(xmin, f.supportMin);
+        xmax = std::max(xmax, f.supportMax);
+    }
     const double t0 = gait.frames.front().time, t1 = std::max(t0 + 1e-9, gait.frames.back().time);
     const auto P = [&](double t, double x) {
         return QPointF(panel.left() + (t - t0) / (t1 - t0) * panel.width(),
@@ -138,6 +130,22 @@ QImage renderGait(const Gait& gait, QSize size, int every)
         QStringLiteral("time %1 .. %2 s: support polygon (green), COM x (black), reference (blue, dashed), ZMP (red)")
             .arg(t0, 0, 'f', 1)
             .arg(t1, 0, 'f', 1));
+}
+
+}  // namespace
+
+QImage renderGait(const Gait& gait, QSize size, int every)
+{
+    QImage img(size, QImage::Format_ARGB32_Premultiplied);
+    img.fill(Qt::white);
+    if (gait.frames.empty())
+        return img;
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    const int w = size.width(), h = size.height();
+    const int figureH = int(h * 0.62);
+    paintFilmStrip(p, gait, every, w, figureH, figureH - 10);
+    paintXOverTime(p, gait, QRectF(50, figureH + 20, w - 70, h - figureH - 45));
     const QualityReport& q = gait.quality;
     p.drawText(QRectF(10, 4, w - 20, 18), Qt::AlignLeft,
                QStringLiteral("%1: %2 steps, %3 frames, %4 not converged, %5 unstable, min COM margin %6 mm")

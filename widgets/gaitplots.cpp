@@ -98,22 +98,7 @@ GaitPlots::GaitPlots(QWidget* parent)
     auto* pageLayout = new QVBoxLayout(plotPage);
     pageLayout->setContentsMargins(0, 0, 0, 0);
     pageLayout->setSpacing(0);
-    auto* bar = new QHBoxLayout;
-    bar->setContentsMargins(4, 2, 4, 2);
-    bar->setSpacing(2);
-    for (int i = 0; i < kPanelCount; ++i) {
-        auto* b = new QToolButton;
-        b->setText(tr(kPanels[i].button));
-        b->setToolTip(tr("Show or hide the %1 panel").arg(tr(kPanels[i].button)));
-        b->setCheckable(true);
-        b->setChecked(true);
-        b->setAutoRaise(true);
-        connect(b, &QToolButton::toggled, this, [this, i](bool on) { setPanelVisible(Panel(i), on); });
-        bar->addWidget(b);
-        m_buttons[size_t(i)] = b;
-    }
-    bar->addStretch(1);
-    pageLayout->addLayout(bar);
+    pageLayout->addLayout(buildButtonBar());
     m_scroll = new QScrollArea;  // the panels keep their height and scroll when the dock is short
     m_scroll->setWidgetResizable(true);
     m_scroll->setFrameShape(QFrame::NoFrame);
@@ -137,36 +122,7 @@ GaitPlots::GaitPlots(QWidget* parent)
     m_plot->setPlottingHint(QCP::phFastPolylines, true);
     buildPanels();
 
-    // Clicks: QCustomPlot's own hit test gives a click within ~8 px of an axis to the axis, not to the data, so
-    // the frame is found from the pointer's x alone, anywhere over a panel or its axes.
-    connect(m_plot, &QCustomPlot::mousePress, this, [this](QMouseEvent* e) {
-        m_pressed = e->button() == Qt::LeftButton;
-        m_pressPos = e->pos();
-    });
-    connect(m_plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
-        if (!m_pressed || e->button() != Qt::LeftButton || isEmpty())
-            return;
-        m_pressed = false;
-        if ((e->pos() - m_pressPos).manhattanLength() > kClickSlopPx)
-            return;  // a drag (pan), not a click
-        for (int i = 0; i < kPanelCount; ++i) {
-            QCPAxisRect* r = m_rects[size_t(i)];
-            if (!m_visible[size_t(i)] || !r->outerRect().contains(e->pos()))
-                continue;
-            // The time axis spans pixels left() to left() + width() (one past right()); a pixel of slack each side.
-            if (e->pos().x() < r->left() - 1 || e->pos().x() > r->left() + r->width() + 1)
-                return;  // over the value axis' labels: no time there
-            const int frame = frameAt(r->axis(QCPAxis::atBottom)->pixelToCoord(e->pos().x()));
-            setCurrentFrame(frame);
-            Q_EMIT frameClicked(frame);
-            return;
-        }
-    });
-    connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) {
-        if (!isEmpty())
-            onXRangeChanged(m_times.front(), m_times.back());
-    });
-
+    connectClicks();
     applyColours();
     clear();
 }
@@ -227,6 +183,67 @@ void GaitPlots::buildPanels()
         shade->setPen(Qt::NoPen);
         m_shades[size_t(k)] = shade;
     }
+    addCursorsAndTitles();
+    buildLegend();
+    relayout();
+}
+
+QHBoxLayout* GaitPlots::buildButtonBar()
+{
+    auto* bar = new QHBoxLayout;
+    bar->setContentsMargins(4, 2, 4, 2);
+    bar->setSpacing(2);
+    for (int i = 0; i < kPanelCount; ++i) {
+        auto* b = new QToolButton;
+        b->setText(tr(kPanels[i].button));
+        b->setToolTip(tr("Show or hide the %1 panel").arg(tr(kPanels[i].button)));
+        b->setCheckable(true);
+        b->setChecked(true);
+        b->setAutoRaise(true);
+        connect(b, &QToolButton::toggled, this, [this, i](bool on) { setPanelVisible(Panel(i), on); });
+        bar->addWidget(b);
+        m_buttons[size_t(i)] = b;
+    }
+    bar->addStretch(1);
+    return bar;
+}
+
+void GaitPlots::connectClicks()
+{
+    // Clicks: QCustomPlot's own hit test gives a click within ~8 px of an axis to the axis, not to the data, so
+    // the frame is found from the pointer's x alone, anywhere over a panel or its axes.
+    connect(m_plot, &QCustomPlot::mousePress, this, [this](QMouseEvent* e) {
+        m_pressed = e->button() == Qt::LeftButton;
+        m_pressPos = e->pos();
+    });
+    connect(m_plot, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+        if (!m_pressed || e->button() != Qt::LeftButton || isEmpty())
+            return;
+        m_pressed = false;
+        if ((e->pos() - m_pressPos).manhattanLength() > kClickSlopPx)
+            return;  // a drag (pan), not a click
+        for (int i = 0; i < kPanelCount; ++i) {
+            QCPAxisRect* r = m_rects[size_t(i)];
+            if (!m_visible[size_t(i)] || !r->outerRect().contains(e->pos()))
+                continue;
+            // The time axis spans pixels left() to left() + width() (one past right()); a pixel of slack each side.
+            if (e->pos().x() < r->left() - 1 || e->pos().x() > r->left() + r->width() + 1)
+                return;  // over the value axis' labels: no time there
+            const int frame = frameAt(r->axis(QCPAxis::atBottom)->pixelToCoord(e->pos().x()));
+            setCurrentFrame(frame);
+            Q_EMIT frameClicked(frame);
+            return;
+        }
+    });
+    connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) {
+        if (!isEmpty())
+            onXRangeChanged(m_times.front(), m_times.back());
+    });
+}
+
+void GaitPlots::addCursorsAndTitles()
+{
+    // Each panel's frame cursor and its title, on the overlay layer.
     for (int i = 0; i < kPanelCount; ++i) {
         auto* c = new QCPItemStraightLine(m_plot);
         c->setLayer(QStringLiteral("overlay"));
@@ -245,8 +262,12 @@ void GaitPlots::buildPanels()
         title->setText(tr(kPanels[i].label));
         m_titles[size_t(i)] = title;
     }
+}
 
+void GaitPlots::buildLegend()
+{
     // One legend above the panels: the colours mean the same in every panel. Its entries are data-less proxies.
+    QCPLayoutGrid* grid = m_plot->plotLayout();
     auto* legend = new QCPLegend;
     m_legend = legend;
     grid->addElement(0, 0, legend);
@@ -272,7 +293,6 @@ void GaitPlots::buildPanels()
         legend->addItem(new QCPPlottableLegendItem(legend, proxy));
         m_legendProxies.push_back(proxy);
     }
-    relayout();
 }
 
 void GaitPlots::relayout()

@@ -24,6 +24,7 @@ class QCPLegend;
 class QCPItemRect;
 class QCPItemStraightLine;
 class QCPItemText;
+class QHBoxLayout;
 class QLabel;
 class QScrollArea;
 class QStackedLayout;
@@ -94,6 +95,11 @@ protected:
 
 private:
     void buildPanels();
+    QHBoxLayout* buildButtonBar();  ///< one toggle a panel
+    /// A click picks the frame under the pointer's x; a double click shows the whole walk.
+    void connectClicks();
+    void addCursorsAndTitles();
+    void buildLegend();
     void relayout();
     void applyColours();
     void updateCursor();

@@ -37,6 +37,15 @@ RobotLinkPanel::RobotLinkPanel(WalkController* walk, QWidget* parent)
     , m_state(new QLabel)
     , m_log(new QPlainTextEdit)
 {
+    configureWidgets();
+    layOutWidgets();
+    connectSignals();
+    refreshPorts();
+    onState(LinkState::Closed);
+}
+
+void RobotLinkPanel::configureWidgets()
+{
     m_port->setEditable(true);
     m_port->setToolTip(tr("The serial port: pick one, or type a path (/dev/ttyUSB0, COM3, a pseudo-terminal)"));
     m_port->setObjectName(QStringLiteral("linkPort"));
@@ -63,7 +72,10 @@ RobotLinkPanel::RobotLinkPanel(WalkController* walk, QWidget* parent)
     m_log->setReadOnly(true);
     m_log->setMaximumBlockCount(2000);
     m_log->setObjectName(QStringLiteral("linkLog"));
+}
 
+void RobotLinkPanel::layOutWidgets()
+{
     auto* portRow = new QHBoxLayout;
     portRow->addWidget(m_port, 1);
     portRow->addWidget(m_refresh);
@@ -90,7 +102,10 @@ RobotLinkPanel::RobotLinkPanel(WalkController* walk, QWidget* parent)
     box->addWidget(m_capture);
     box->addWidget(m_estop);
     box->addWidget(m_log, 1);
+}
 
+void RobotLinkPanel::connectSignals()
+{
     connect(m_refresh, &QPushButton::clicked, this, &RobotLinkPanel::refreshPorts);
     connect(m_connect, &QPushButton::clicked, this, &RobotLinkPanel::connectOrDisconnect);
     connect(m_play, &QPushButton::clicked, this, &RobotLinkPanel::play);
@@ -124,8 +139,6 @@ RobotLinkPanel::RobotLinkPanel(WalkController* walk, QWidget* parent)
                    .arg(r.latenessP99Ms, 0, 'f', 2)
                    .arg(r.reason.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(r.reason)));
     });
-    refreshPorts();
-    onState(LinkState::Closed);
 }
 
 QString RobotLinkPanel::stateText() const { return m_state->text(); }

@@ -58,6 +58,9 @@ Q_SIGNALS:
     void poseCaptured(const Eigen::VectorXd& q);
 
 private:
+    void configureWidgets();
+    void layOutWidgets();
+    void connectSignals();
     void onState(LinkState s);
     void append(const QString& line);
     void refreshPorts();

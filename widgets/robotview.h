@@ -78,6 +78,7 @@ protected:
     bool event(QEvent*) override;
 
 private:
+    static constexpr double kHandleRadius = 9.0;  ///< px: drawn, and grabbed within 4 px more
     struct JointMark {
         QString name;
         Eigen::Vector2d centre;

@@ -76,6 +76,17 @@ TuneDialog::~TuneDialog() { m_jobs.cancel(); }
 
 void TuneDialog::buildForm()
 {
+    auto* top = new QHBoxLayout;
+    top->addWidget(buildSettings(), 2);
+    top->addWidget(buildResults(), 3);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top, 1);
+    layout->addWidget(buildButtons());
+    resize(960, 640);
+}
+
+QWidget* TuneDialog::buildSettings()
+{
     auto* settings = new QGroupBox(tr("What to tune"));
     auto* form = new QFormLayout(settings);
     m_objective = new QComboBox;
@@ -120,7 +131,11 @@ void TuneDialog::buildForm()
     m_parameters->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     m_parameters->verticalHeader()->hide();
     form->addRow(m_parameters);
+    return settings;
+}
 
+QWidget* TuneDialog::buildResults()
+{
     m_progress = new QProgressBar;
     m_progress->setObjectName(QStringLiteral("progress"));
     m_status = new QLabel(tr("Start runs the swarm: every candidate walk is generated and simulated in each world."));
@@ -154,7 +169,11 @@ void TuneDialog::buildForm()
     split->setStretchFactor(1, 2);
     split->setStretchFactor(2, 3);
     rl->addWidget(split, 1);
+    return results;
+}
 
+QWidget* TuneDialog::buildButtons()
+{
     m_start = new QPushButton(tr("Start"));
     m_start->setObjectName(QStringLiteral("start"));
     m_cancel = new QPushButton(tr("Cancel"));
@@ -171,14 +190,7 @@ void TuneDialog::buildForm()
     connect(m_cancel, &QPushButton::clicked, this, &TuneDialog::stopRun);
     connect(m_apply, &QPushButton::clicked, this, &TuneDialog::apply);
     connect(buttons, &QDialogButtonBox::rejected, this, &TuneDialog::close);
-
-    auto* top = new QHBoxLayout;
-    top->addWidget(settings, 2);
-    top->addWidget(results, 3);
-    auto* layout = new QVBoxLayout(this);
-    layout->addLayout(top, 1);
-    layout->addWidget(buttons);
-    resize(960, 640);
+    return buttons;
 }
 
 void TuneDialog::fillParameters()

@@ -54,6 +54,9 @@ protected:
 
 private:
     void buildForm();
+    QWidget* buildSettings();  ///< what to tune: the objective, the budget, the parameters and their ranges
+    QWidget* buildResults();   ///< the progress, the best score's plot, the best walk, the report
+    QWidget* buildButtons();
     void fillParameters();
     void onProgress(const JobTicket& t, const TuneProgress& p);
     void onBestWalk(const JobTicket& t, const Gait& gait, double score, bool feasible);
