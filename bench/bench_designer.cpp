@@ -108,7 +108,7 @@ private Q_SLOTS:
         w.show();
         const DesignerParts doc = partsOf(w);
         QVERIFY(settle(doc));
-        TuneDialog tuner(doc, &w);
+        TuneDialog tuner(doc.walk, &w);
         if (tuning) {
             tuner.show();
             tuner.start();
