@@ -157,6 +157,18 @@ private Q_SLOTS:
         QVERIFY(t->rowCount() > 8);
         QVERIFY(!t->horizontalScrollBar()->isVisible());
         QVERIFY(t->columnViewportPosition(1) + t->columnWidth(1) <= t->viewport()->width());
+        // Every row as high as its wrapped text needs at the width shown (none cut short with "..."): sizing the
+        // rows again at this width changes none of them.
+        std::vector<int> heights;
+        for (int r = 0; r < t->rowCount(); ++r)
+            heights.push_back(t->rowHeight(r));
+        t->resizeRowsToContents();
+        for (int r = 0; r < t->rowCount(); ++r)
+            QVERIFY2(t->rowHeight(r) == heights[size_t(r)],
+                     qPrintable(QStringLiteral("row \"%1\": %2 px shown, %3 px needed")
+                                    .arg(t->item(r, 0)->text())
+                                    .arg(heights[size_t(r)])
+                                    .arg(t->rowHeight(r))));
         // Back in the playground: no ghost of the physics run over it.
         QVERIFY(w.view()->hasGhost());
         doc.model->setMode(DesignMode::Ik);

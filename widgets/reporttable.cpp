@@ -1,7 +1,10 @@
 #include "reporttable.h"
 
+#include <QEvent>
 #include <QHeaderView>
+
 #include <QRegularExpression>
+#include <algorithm>
 
 namespace gs {
 
@@ -9,8 +12,9 @@ ReportTable::ReportTable(QWidget* parent)
     : QTableWidget(0, 2, parent)
 {
     setHorizontalHeaderLabels({tr("check"), tr("value")});
-    horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-    horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    // Both columns sized here, at once, not on the header's later passes: the rows' heights are computed for the
+    // widths they are shown at (else a row sized before the key column widened is cut short with "...").
+    horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
     horizontalHeader()->hide();
     verticalHeader()->hide();
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -71,7 +75,7 @@ void ReportTable::setReport(const QString& text, const QString& verdictKey, bool
             i->setForeground(QColor(20, 20, 20));
             i->setTextAlignment(Qt::AlignLeft | Qt::AlignTop);
         }
-    resizeRowsToContents();
+    fitColumns();
 }
 
 void ReportTable::setMessage(const QString& text)
@@ -80,13 +84,25 @@ void ReportTable::setMessage(const QString& text)
     setRowCount(0);
     addRow(QString(), text);
     setColumnHidden(0, true);  // no key: the message takes the whole width
+    fitColumns();
+}
+
+void ReportTable::fitColumns()
+{
+    const int key = isColumnHidden(0) ? 0 : sizeHintForColumn(0);
+    setColumnWidth(0, key);
+    setColumnWidth(1, std::max(40, viewport()->width() - key));
+    m_sizedForWidth = viewport()->width();
     resizeRowsToContents();
 }
 
-void ReportTable::resizeEvent(QResizeEvent* event)
+bool ReportTable::viewportEvent(QEvent* event)
 {
-    QTableWidget::resizeEvent(event);
-    resizeRowsToContents();  // the wrapped values take the height the new width needs
+    // The viewport narrowed or widened (the window, the dock, the vertical scroll bar that taller rows bring): the
+    // values wrap to the new width. It settles: narrower rows are never shorter.
+    if (event->type() == QEvent::Resize && viewport()->width() != m_sizedForWidth)
+        fitColumns();
+    return QTableWidget::viewportEvent(event);
 }
 
 }  // namespace gs

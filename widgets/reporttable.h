@@ -21,11 +21,15 @@ public:
     const QString& text() const { return m_text; }
 
 protected:
-    void resizeEvent(QResizeEvent* event) override;
+    bool viewportEvent(QEvent* event) override;
 
 private:
+    /// The keys' column as wide as its widest key, the values' the rest of the viewport; the rows as high as their
+    /// wrapped values need.
+    void fitColumns();
     void addRow(const QString& key, const QString& value);
     QString m_text;
+    int m_sizedForWidth = -1;  ///< the viewport width the columns and rows were last sized for
 };
 
 }  // namespace gs
