@@ -13,6 +13,9 @@
 #include <QTableWidget>
 #include <QTest>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace gs;
 
 namespace {
@@ -69,6 +72,37 @@ private Q_SLOTS:
         QVERIFY(!button(d, "apply")->isEnabled());  // it is the project now
         doc.model->undoStack()->undo();
         QCOMPARE(doc.model->project().gait, before);
+    }
+
+    void untouchedBoundsAreTheCommandLinesExactly()
+    {
+        // The boxes show the default ranges rounded to their decimals; a run from the dialog searches the same box
+        // as `gaitswarm-cli tune` (the exact defaults), and an edited bound is the value typed.
+        DesignerSession doc;
+        TuneDialog d(doc.walk);
+        const Project& p = doc.model->project();
+        const std::vector<TuneParameter> cli = defaultTuneParameters(TuneObjective::Speed, p.robot, p.gait);
+        const std::vector<TuneParameter> dialog = d.settings().parameters;
+        QCOMPARE(dialog.size(), cli.size());
+        bool rounded = false;
+        for (const TuneParameter& c : cli) {
+            const auto at =
+                std::find_if(dialog.begin(), dialog.end(), [&](const TuneParameter& x) { return x.path == c.path; });
+            QVERIFY2(at != dialog.end(), qPrintable(c.path));
+            QCOMPARE(at->lo, c.lo);  // exactly, not to the box's decimals
+            QCOMPARE(at->hi, c.hi);
+            for (const double v : {c.lo, c.hi})
+                rounded = rounded || std::abs(v * 1000 - std::round(v * 1000)) > 1e-9;
+        }
+        QVERIFY(rounded);  // some default is finer than the boxes' 3 decimals: the test would see a rounding
+        auto* table = d.findChild<QTableWidget*>(QStringLiteral("parameters"));
+        int row = 0;
+        while (table->item(row, 0)->checkState() != Qt::Checked)
+            ++row;
+        auto* lo = static_cast<QDoubleSpinBox*>(table->cellWidget(row, 1));
+        lo->setValue(lo->value() + lo->singleStep());
+        QCOMPARE(d.settings().parameters[0].path, table->item(row, 0)->text());
+        QCOMPARE(d.settings().parameters[0].lo, lo->value());
     }
 
     void cancelKeepsTheBestSoFar()

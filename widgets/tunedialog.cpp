@@ -31,15 +31,24 @@ namespace gs {
 
 namespace {
 
+/// A bound's box: it shows `value` to the field's decimals and keeps it exact until edited (boundValue()).
 QDoubleSpinBox* boundBox(const FieldInfo& f, double value)
 {
     auto* b = new QDoubleSpinBox;
     b->setRange(f.min, f.max);
     b->setDecimals(std::max(3, f.decimals()));
     b->setValue(value);
+    b->setProperty("exact", value);
+    b->setProperty("shown", b->value());
     b->setSuffix(*f.unit ? QStringLiteral(" ") + QLatin1String(f.unit) : QString());
     b->setFrame(false);
     return b;
+}
+
+/// What a bound's box says: the exact default while it still shows it, else the value typed.
+double boundValue(const QDoubleSpinBox* b)
+{
+    return b->value() == b->property("shown").toDouble() ? b->property("exact").toDouble() : b->value();
 }
 
 QString number(double v) { return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("-"); }
@@ -235,7 +244,7 @@ TuneSettings TuneDialog::settings() const
             continue;
         const auto* lo = static_cast<QDoubleSpinBox*>(m_parameters->cellWidget(row, 1));
         const auto* hi = static_cast<QDoubleSpinBox*>(m_parameters->cellWidget(row, 2));
-        s.parameters.push_back({m_parameters->item(row, 0)->text(), lo->value(), hi->value()});
+        s.parameters.push_back({m_parameters->item(row, 0)->text(), boundValue(lo), boundValue(hi)});
     }
     return s;
 }
