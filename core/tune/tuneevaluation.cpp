@@ -95,17 +95,19 @@ std::pair<double, int> plannedSpeedShare(const Gait& g, const std::vector<ServoS
     return {worst, joint};
 }
 
-TuneConstraint constraint(const char* name, double value, double limit, const char* unit, bool atMost,
+/// A constraint of the tuner's own; `scale`: how far past `limit` counts as one unit of violation.
+TuneConstraint constraint(const char* name, double value, double limit, double scale, const char* unit, bool atMost,
                           QString detail = {})
 {
     const bool met = atMost ? value <= limit : value >= limit;
-    return {QLatin1String(name), value, limit, QLatin1String(unit), atMost, met, std::move(detail)};
+    return {QLatin1String(name), value, limit, QLatin1String(unit), atMost, met, std::move(detail), scale};
 }
 
 /// The simulator's check `c` over the worlds: its worst value, met when met in every world, the world that decided.
 TuneConstraint simConstraint(const SimConstraint& c, const std::vector<TuneWorldResult>& worlds)
 {
-    TuneConstraint out{QStringLiteral("sim.") + QLatin1String(c.name), 0.0, 0.0, QString(), c.atMost, true, {}};
+    TuneConstraint out{
+        QStringLiteral("sim.") + QLatin1String(c.name), 0.0, 0.0, QString(), c.atMost, true, {}, c.scale};
     bool first = true;
     for (size_t k = 0; k < worlds.size(); ++k)
         for (const SimCheck& s : worlds[k].checks) {
@@ -128,27 +130,9 @@ TuneConstraint simConstraint(const SimConstraint& c, const std::vector<TuneWorld
 double violation(const std::vector<TuneConstraint>& cs)
 {
     double v = 0.0;
-    for (const TuneConstraint& c : cs) {
-        if (c.met)
-            continue;
-        double scale = 1.0;
-        if (c.name == QLatin1String("walked"))
-            scale = 0.1;  // a fall at the start costs 10
-        else if (c.name == QLatin1String("stall_torque"))
-            scale = 0.2;
-        else if (c.name == QLatin1String("servo_speed"))
-            scale = 0.1;
-        else if (c.name == QLatin1String("zmp_margin"))
-            scale = 0.005;
-        else if (c.name == QLatin1String("slip"))
-            scale = 0.002;
-        else if (c.name == QLatin1String("ik_converged"))
-            scale = 10.0;
-        for (const SimConstraint& sc : kSimConstraints)
-            if (c.name == QStringLiteral("sim.") + QLatin1String(sc.name))
-                scale = sc.scale;
-        v += std::abs(c.value - c.limit) / scale;
-    }
+    for (const TuneConstraint& c : cs)
+        if (!c.met)
+            v += std::abs(c.value - c.limit) / c.scale;
     return v;
 }
 
@@ -232,13 +216,14 @@ CandidateEvaluation evaluateCandidate(const RobotDescription& robot, const GaitP
     const auto [speedShare, speedJoint] = plannedSpeedShare(g, servoSpecs(robot, SimSettings().servo));
     const TuneLimits& l = settings.limits;
     out.constraints = {
-        constraint("walked", worstCompleted, 1.0, "", false,
+        // a fall at the start costs 10
+        constraint("walked", worstCompleted, 1.0, 0.1, "", false,
                    fallWorld.isEmpty() ? QString() : fallWorld + QStringLiteral(" fell")),
-        constraint("stall_torque", worstStall, l.stallShare, "", true, stallWorld),
-        constraint("servo_speed", speedShare, l.speedShare, "", true, QLatin1String(kJointNames[speedJoint])),
-        constraint("ik_converged", g.quality.framesNotConverged, 0.0, "frames", true),
-        constraint("zmp_margin", g.quality.minZmpMargin, l.zmpMargin, "m", false),
-        constraint("slip", worstSlip, l.slip, "m", true, slipWorld),
+        constraint("stall_torque", worstStall, l.stallShare, 0.2, "", true, stallWorld),
+        constraint("servo_speed", speedShare, l.speedShare, 0.1, "", true, QLatin1String(kJointNames[speedJoint])),
+        constraint("ik_converged", g.quality.framesNotConverged, 0.0, 10.0, "frames", true),
+        constraint("zmp_margin", g.quality.minZmpMargin, l.zmpMargin, 0.005, "m", false),
+        constraint("slip", worstSlip, l.slip, 0.002, "m", true, slipWorld),
     };
     for (const SimConstraint& c : kSimConstraints)
         out.constraints.push_back(simConstraint(c, out.worlds));

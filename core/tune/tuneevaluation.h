@@ -23,6 +23,8 @@ struct TuneConstraint {
     bool atMost = true;
     bool met = false;
     QString detail;  ///< which joint, world or frame decided the value
+    /// How far past its limit counts as one unit of the fitness's violation (docs/tuning.md), in the value's unit
+    double scale = 1.0;
     bool operator==(const TuneConstraint&) const = default;
 };
 
