@@ -141,6 +141,8 @@ private Q_SLOTS:
     void meshPaths();
     void refusals_data();
     void refusals();
+    void hostileNumbersAreRefused_data();
+    void hostileNumbersAreRefused();
     void mapOverridesTheDetection();
     void legChoice();
     void sideOfNames_data();
@@ -429,6 +431,49 @@ void TestUrdf::refusals()
     const UrdfImport r = importUrdf(kDir + file, o);
     QVERIFY(!r.robot);
     QVERIFY2(r.refusal.contains(message), qPrintable(r.refusal));
+}
+
+void TestUrdf::hostileNumbersAreRefused_data()
+{
+    QTest::addColumn<QString>("from");
+    QTest::addColumn<QString>("to");
+    QTest::addColumn<QString>("message");
+    // urdfdom logs "not a float" and returns the model without that <inertial>: the thigh's mass would vanish.
+    QTest::addRow("mass nan")
+        << R"(<mass value="0.2"/>)"
+        << R"(<mass value="nan"/>)"
+        << "t.urdf: urdfdom could not read all of it: Inertial: mass [nan] is not a float; Could not "
+           "parse inertial element for Link [l_thigh]";
+    QTest::addRow("mass negative") << R"(<mass value="0.2"/>)"
+                                   << R"(<mass value="-0.2"/>)"
+                                   << "t.urdf: link \"l_thigh\": <inertial><mass value> = -0.2: a mass must be a "
+                                      "finite number of kg, 0 or more";
+    QTest::addRow("limit reversed") << R"(lower="-1.5" upper="1.0")"
+                                    << R"(lower="1.0" upper="-1.5")"
+                                    << "t.urdf: joint \"l_hip\": <limit lower=\"1\" upper=\"-1.5\">: lower is "
+                                       "above upper (rad)";
+}
+
+void TestUrdf::hostileNumbersAreRefused()
+{
+    QFETCH(QString, from);
+    QFETCH(QString, to);
+    QFETCH(QString, message);
+    QFile in(kDir + "planar6.urdf");
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QString text = QString::fromUtf8(in.readAll());
+    const qsizetype at = text.indexOf(from);
+    QVERIFY(at >= 0);
+    text.replace(at, from.size(), to);  // the first only: the left leg's
+    QTemporaryDir dir;
+    const QString path = dir.filePath("t.urdf");
+    QFile out(path);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(text.toUtf8());
+    out.close();
+    const UrdfImport r = importUrdf(path, {});
+    QVERIFY2(!r.robot, "imported");
+    QVERIFY2(r.refusal.endsWith(message), qPrintable(r.refusal));
 }
 
 void TestUrdf::mapOverridesTheDetection()

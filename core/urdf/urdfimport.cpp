@@ -113,6 +113,21 @@ void listFrozen(UrdfImport& r)
                                  side == 0 ? QStringLiteral("left") : QStringLiteral("right"));
 }
 
+/// Empty unless a pitch joint's <limit> has lower above upper (urdfdom takes it as written).
+QString reversedLimit(const UrdfDescription& d, const LegStructure& legs)
+{
+    for (const UrdfLeg& leg : legs.legs)
+        for (const int j : leg.pitch) {
+            const UrdfJoint& u = d.joints[size_t(j)];
+            if (u.lower > u.upper)
+                return QStringLiteral("joint \"%1\": <limit lower=\"%2\" upper=\"%3\">: lower is above upper (rad)")
+                    .arg(u.name)
+                    .arg(u.lower)
+                    .arg(u.upper);
+        }
+    return QString();
+}
+
 }  // namespace
 
 UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const UrdfImportOptions& options)
@@ -124,8 +139,14 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
         return r;
     };
     double mass = 0.0;
-    for (const UrdfLink& l : urdf.links)
+    for (const UrdfLink& l : urdf.links) {
+        if (!std::isfinite(l.mass) || l.mass < 0.0)
+            return refuse(QStringLiteral("link \"%1\": <inertial><mass value> = %2: a mass must be a finite number "
+                                         "of kg, 0 or more")
+                              .arg(l.name)
+                              .arg(l.mass));
         mass += l.mass;
+    }
     if (!(mass > 0.0))
         return refuse(QStringLiteral("no link has a mass (no <inertial><mass> anywhere): GaitSwarm needs the masses"));
     QMap<QString, QString> meshProblems;
@@ -134,6 +155,8 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
     if (!found.legs)
         return refuse(found.refusal);
     r.legs = found.legs;
+    if (const QString e = reversedLimit(urdf, *r.legs); !e.isEmpty())
+        return refuse(e);
     listFrozen(r);
     r.projection = projectSagittal(urdf, boxes, *r.legs, options.leg);
     if (!r.projection.refusal.isEmpty())

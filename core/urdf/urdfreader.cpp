@@ -22,8 +22,11 @@ public:
     {
         if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
             messages << QString::fromStdString(text).trimmed();
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+            errors << QString::fromStdString(text).trimmed();
     }
     QStringList messages;
+    QStringList errors;  ///< what urdfdom could not read, even when it returns a model
 };
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose)
@@ -193,6 +196,11 @@ UrdfRead parseUrdf(const QByteArray& text, const QString& fileLabel)
             std::nullopt,
             QStringLiteral("%1: not a URDF robot urdfdom can read: %2").arg(fileLabel, why.join(QStringLiteral("; ")))};
     }
+    // urdfdom skips an element it cannot read (an <inertial> whose mass is "nan", say) and still returns the
+    // model: importing it would silently drop that link's mass.
+    if (!handler.errors.isEmpty())
+        return {std::nullopt, QStringLiteral("%1: urdfdom could not read all of it: %2")
+                                  .arg(fileLabel, handler.errors.join(QStringLiteral("; ")))};
     return {toDescription(*model, fileLabel), QString()};
 }
 
