@@ -28,6 +28,25 @@ namespace {
 const QString kDir = QStringLiteral(GAITSWARM_TEST_DATA "/urdf/");
 constexpr double kHalfTurn = 3.14159265358979323846;
 
+/// planar6.urdf (or `source`) with the first `count` occurrences of `from` replaced by `to`, written to `path`.
+bool writePlanar6With(const QString& from, const QString& to, const QString& path, int count,
+                      const QString& source = kDir + "planar6.urdf")
+{
+    QFile in(source);
+    if (!in.open(QIODevice::ReadOnly))
+        return false;
+    QString text = QString::fromUtf8(in.readAll());
+    in.close();
+    for (int k = 0; k < count; ++k) {
+        const qsizetype at = text.indexOf(from);
+        if (at < 0)
+            return false;
+        text.replace(at, from.size(), to);
+    }
+    QFile out(path);
+    return out.open(QIODevice::WriteOnly) && out.write(text.toUtf8()) == text.toUtf8().size();
+}
+
 UrdfImport imported(const QString& file, const UrdfImportOptions& o = {})
 {
     UrdfImport r = importUrdf(kDir + file, o);
@@ -143,6 +162,7 @@ private Q_SLOTS:
     void refusals();
     void hostileNumbersAreRefused_data();
     void hostileNumbersAreRefused();
+    void servoLimitsAreMovedIntoTheRobotFileRange();
     void mapOverridesTheDetection();
     void legChoice();
     void sideOfNames_data();
@@ -459,21 +479,36 @@ void TestUrdf::hostileNumbersAreRefused()
     QFETCH(QString, from);
     QFETCH(QString, to);
     QFETCH(QString, message);
-    QFile in(kDir + "planar6.urdf");
-    QVERIFY(in.open(QIODevice::ReadOnly));
-    QString text = QString::fromUtf8(in.readAll());
-    const qsizetype at = text.indexOf(from);
-    QVERIFY(at >= 0);
-    text.replace(at, from.size(), to);  // the first only: the left leg's
     QTemporaryDir dir;
     const QString path = dir.filePath("t.urdf");
-    QFile out(path);
-    QVERIFY(out.open(QIODevice::WriteOnly));
-    out.write(text.toUtf8());
-    out.close();
+    QVERIFY(writePlanar6With(from, to, path, 1));
     const UrdfImport r = importUrdf(path, {});
     QVERIFY2(!r.robot, "imported");
     QVERIFY2(r.refusal.endsWith(message), qPrintable(r.refusal));
+}
+
+void TestUrdf::servoLimitsAreMovedIntoTheRobotFileRange()
+{
+    // Placeholders real exporters write: velocity 100 rad/s (5730 deg/s), a full-size robot's 300 N m; and a
+    // ten-times-too-small effort. The robot file takes [1, 3600] deg/s and [0.01, 100] N m.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("t.urdf");
+    QVERIFY(writePlanar6With(R"(effort="2.5" velocity="5.0")", R"(effort="300" velocity="100")", path, 1));
+    QVERIFY(writePlanar6With(R"(effort="1.5" velocity="6.0")", R"(effort="0.001" velocity="6.0")", path, 1, path));
+    const UrdfImport r = importUrdf(path, {});
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    const ServoCalibration& hip = r.robot->calibration[0];
+    QCOMPARE(hip.maxSpeed, 3600.0 * kHalfTurn / 180.0);
+    QCOMPARE(hip.stallTorque, 100.0);
+    QCOMPARE(r.robot->calibration[2].stallTorque, 0.01);
+    QCOMPARE(r.robot->calibration[3].stallTorque, 2.5);  // the right hip, as written
+    QVERIFY2(r.warnings.contains(R"(joint "l_hip": <limit velocity="100"> is 5729.58 deg/s, outside what a robot file )"
+                                 R"(takes [1, 3600] deg/s: 3600 deg/s used)"),
+             qPrintable(r.warnings.join('\n')));
+    QVERIFY(r.warnings.contains(R"(joint "l_ankle": <limit effort="0.001"> is 0.001 N m, outside what a robot file )"
+                                R"(takes [0.01, 100] N m: 0.01 N m used)"));
+    QCOMPARE(saveRobotFile(*r.robot, dir.filePath("t.json")), QString());
+    QVERIFY(loadRobotFile(dir.filePath("t.json")).robot);
 }
 
 void TestUrdf::mapOverridesTheDetection()

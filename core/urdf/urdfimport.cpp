@@ -35,6 +35,25 @@ MeshBoxes boundMeshes(const UrdfDescription& d, const QString& dir, const QStrin
     return boxes;
 }
 
+/// `value` (internal units) moved into the robot file's range for `kind`, with a warning naming the URDF joint when
+/// it had to be: a placeholder such as velocity="100" (rad/s) must not make the whole import fail.
+double inFileRange(RobotNumber kind, double value, const QString& joint, const char* attribute, QStringList& warnings)
+{
+    const FieldInfo& f = robotNumber(kind);
+    const double v = std::clamp(value, f.min * f.scale, f.max * f.scale);
+    if (v != value)
+        warnings << QStringLiteral("joint \"%1\": <limit %2=\"%3\"> is %4 %5, outside what a robot file takes [%6, %7] "
+                                   "%5: %8 %5 used")
+                        .arg(joint, QLatin1String(attribute))
+                        .arg(value, 0, 'g', 6)
+                        .arg(value / f.scale, 0, 'g', 6)
+                        .arg(QLatin1String(f.unit))
+                        .arg(f.min)
+                        .arg(f.max)
+                        .arg(v / f.scale, 0, 'g', 6);
+    return v;
+}
+
 std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStringList& warnings)
 {
     std::vector<ServoCalibration> out;
@@ -58,9 +77,9 @@ std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStrin
                             .arg(c.joint, deg(c.offsetRad));
         }
         if (j.velocity > 0.0)
-            c.maxSpeed = std::min(j.velocity, degToRad(10000.0));
+            c.maxSpeed = inFileRange(RobotNumber::MaxSpeed, j.velocity, j.urdfJoint, "velocity", warnings);
         if (j.effort > 0.0)
-            c.stallTorque = std::min(j.effort, 1000.0);
+            c.stallTorque = inFileRange(RobotNumber::StallTorque, j.effort, j.urdfJoint, "effort", warnings);
         out.push_back(c);
     }
     return out;
