@@ -116,6 +116,34 @@ private Q_SLOTS:
         QVERIFY(!QFileInfo::exists(out));
     }
 
+    void robotProblemNamesTheRobotFile_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::addRow("servo family") << QStringList{"--format", "c-header", "--protocol", "dxl2"}
+                                      << "other.json: calibration[0].servo = pwm: dxl2 drives dxl_x servos (left_hip)";
+        QTest::addRow("servo id") << QStringList{"--format", "arduino", "--protocol", "pwm", "--pwm-driver", "pca9685"}
+                                  << "other.json: right_ankle: servo_id 16: a PCA9685 has channels 0-15";
+    }
+    void robotProblemNamesTheRobotFile()
+    {
+        // The gait holds a robot that exports; the --robot file given instead is the one at fault.
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        gs::RobotDescription other = gs::test::pwmRobot();
+        other.calibration[5].servoId = 16;
+        const QString robot = m_dir.filePath(QStringLiteral("other.json"));
+        QCOMPARE(gs::saveRobotFile(other, robot), QString());
+        const QString out = m_dir.filePath(QStringLiteral("other.out"));
+        const Run r = cli(QStringList{QStringLiteral("export"), QStringLiteral("--gait"), m_walk,
+                                      QStringLiteral("--robot"), robot, QStringLiteral("--out"), out} +
+                          args);
+        QCOMPARE(r.code, 2);
+        const QString want = m_dir.filePath(message);
+        QVERIFY2(r.err.contains(want.toUtf8()), r.err.constData());
+        QVERIFY(!QFileInfo::exists(out));
+    }
+
     void outOfRangeFrameIsRefusedAndTheOldFileKept()
     {
         // A robot whose knees stop at -58 deg (limits and calibration): the walk's knees pass it mid-walk.

@@ -124,8 +124,11 @@ int runExport(const QStringList& arguments)
     r.gaitChecksum = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
 
     const ExportResult x = exportWalk(*g.gait, robot, r);
-    if (!x.ok())
-        throw BadInput{QStringLiteral("%1: %2").arg(gaitPath, x.error)};
+    if (!x.ok()) {
+        // As `stream` does: a calibration problem is the --robot file's when one is given, else the gait file's.
+        const bool robotFile = x.robotProblem && p.isSet(QStringLiteral("robot"));
+        throw BadInput{QStringLiteral("%1: %2").arg(robotFile ? p.value(QStringLiteral("robot")) : gaitPath, x.error)};
+    }
     if (const QString e = writeFileAtomically(out, x.text); !e.isEmpty())
         throw BadInput{e};
     QTextStream err(stderr);

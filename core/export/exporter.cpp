@@ -148,10 +148,10 @@ ExportResult exportWalk(const Gait& gait, const RobotDescription& robot, const E
         return {{}, e, {}};
     ExportPlanBuild b = buildExportPlan(gait, robot, r.protocol, r.loops, r.gaitName, r.gaitChecksum);
     if (!b.plan)
-        return {{}, b.error, {}};
+        return {{}, b.error, {}, b.robotProblem};
     const ExportPlan& p = *b.plan;
     if (const QString e = idProblem(r, board, p); !e.isEmpty())
-        return {{}, e, {}};
+        return {{}, e, {}, true};
     if (p.slowed > 0)
         out.notes << QStringLiteral("%1 frames slowed to the servos' max speed (as the link slows them)").arg(p.slowed);
     QString e;

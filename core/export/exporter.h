@@ -15,6 +15,9 @@ struct ExportResult {
     QString error;      ///< why nothing can be written: the format, protocol and board that do not go together, a
                         ///< servo value the link would refuse (joint, frame, value), a walk too large for the board
     QStringList notes;  ///< what the user should know (the memory used, what --every does to the timing)
+    /// `error` is about the robot's calibration (servo family, range, id), not the walk or the options: a caller
+    /// names the robot's file, not the gait's
+    bool robotProblem = false;
     bool ok() const { return error.isEmpty(); }
 };
 

@@ -52,7 +52,7 @@ ExportPlanBuild buildExportPlan(const Gait& gait, const RobotDescription& robot,
     const LinkProtocol link = linkProtocolOf(protocol);
     ServoTableBuild b = ServoTable::build(robot, link);
     if (!b.table)
-        return {std::nullopt, b.error};
+        return {std::nullopt, b.error, true};
     const ServoTable& table = *b.table;
     const LinkTrack track = trackFromGait(gait);
     PlayOptions o;

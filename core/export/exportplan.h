@@ -47,7 +47,8 @@ struct ExportPlan {
 
 struct ExportPlanBuild {
     std::optional<ExportPlan> plan;
-    QString error;  ///< why nothing can be exported: the servo table's or the dry run's refusal, named
+    QString error;              ///< why nothing can be exported: the servo table's or the dry run's refusal, named
+    bool robotProblem = false;  ///< `error` is the robot's calibration's (the servo table's), not the walk's
 };
 
 /// The plan for `gait` on `robot` (its calibration) over `protocol`, `loops` times. Refused, exactly as `stream`
