@@ -216,6 +216,35 @@ private Q_SLOTS:
             QVERIFY2(x.error.contains(QStringLiteral("the uno has 32256")), qPrintable(x.error));
     }
 
+    void everyPinTheDocsGiveExports_data()
+    {
+        // docs/export.md: a pwm servo_id is the pin (Uno 0-19, Mega 0-69), the GPIO (ESP32 0-39, RP2040 0-29);
+        // the SSC-32's channels 0-31 do not apply.
+        QTest::addColumn<ExportFormat>("format");
+        QTest::addColumn<ExportBoard>("board");
+        QTest::addColumn<int>("pin");
+        QTest::addRow("mega pin 69") << ExportFormat::Arduino << ExportBoard::Mega << 69;
+        QTest::addRow("mega pin 40") << ExportFormat::Arduino << ExportBoard::Mega << 40;
+        QTest::addRow("esp32 gpio 39") << ExportFormat::MicroPython << ExportBoard::Esp32 << 39;
+        QTest::addRow("header pin 200") << ExportFormat::CHeader << ExportBoard::Mega << 200;
+    }
+    void everyPinTheDocsGiveExports()
+    {
+        QFETCH(ExportFormat, format);
+        QFETCH(ExportBoard, board);
+        QFETCH(int, pin);
+        RobotDescription robot = test::pwmRobot();
+        robot.calibration[5].servoId = pin;
+        ExportRequest r = header(ExportProtocol::Pwm);
+        r.format = format;
+        r.board = board;
+        const ExportResult x = exportWalk(test::builtInWalk(robot), robot, r);
+        QVERIFY2(x.ok(), qPrintable(x.error));
+        QVERIFY(x.text.contains(QByteArray::number(pin)));
+        if (format != ExportFormat::MicroPython)
+            QCOMPARE(test::cArray(x.text, QStringLiteral("gs_servo_ids"))[0][5], pin);
+    }
+
     void loopsRepeatTheSameValues()
     {
         const RobotDescription robot = defaultRobot();

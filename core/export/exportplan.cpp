@@ -50,7 +50,8 @@ ExportPlanBuild buildExportPlan(const Gait& gait, const RobotDescription& robot,
                                 const QString& gaitName, const QString& gaitChecksum)
 {
     const LinkProtocol link = linkProtocolOf(protocol);
-    ServoTableBuild b = ServoTable::build(robot, link);
+    // A pwm servo's id is a pin or a driver channel: exportWalk checks it against the board (Mega pins 0-69).
+    ServoTableBuild b = ServoTable::build(robot, link, protocol == ExportProtocol::Pwm ? kMaxPwmPin : -1);
     if (!b.table)
         return {std::nullopt, b.error, true};
     const ServoTable& table = *b.table;

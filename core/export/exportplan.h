@@ -45,6 +45,9 @@ struct ExportPlan {
     long long periodUs() const;  ///< 1e6 / rate, rounded
 };
 
+/// The highest pwm servo id (pin or channel) any board takes; each board's own limit is checked by exportWalk.
+inline constexpr int kMaxPwmPin = 255;
+
 struct ExportPlanBuild {
     std::optional<ExportPlan> plan;
     QString error;              ///< why nothing can be exported: the servo table's or the dry run's refusal, named

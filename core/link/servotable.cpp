@@ -11,8 +11,10 @@
 
 namespace gs {
 
-ServoTableBuild ServoTable::build(const RobotDescription& robot, LinkProtocol protocol)
+ServoTableBuild ServoTable::build(const RobotDescription& robot, LinkProtocol protocol, int maxId)
 {
+    if (maxId < 0)
+        maxId = protocolMaxId(protocol);
     if (const FieldErrors e = validate(robot); !e.empty())  // every rule, the calibrations' families included
         return {std::nullopt, formatErrors(e)};
     ServoTable t;
@@ -40,12 +42,12 @@ ServoTableBuild ServoTable::build(const RobotDescription& robot, LinkProtocol pr
             return {std::nullopt,
                     QStringLiteral("%1.servo = %2: %3 drives %4 servos (%5)")
                         .arg(path, familyName(c.family), protocolName(protocol), familyName(*family), c.joint)};
-        if (family && (c.servoId < 0 || c.servoId > protocolMaxId(protocol)))
+        if (family && (c.servoId < 0 || c.servoId > maxId))
             return {std::nullopt, QStringLiteral("%1.servo_id = %2: %3 addresses 0-%4")
                                       .arg(path)
                                       .arg(c.servoId)
                                       .arg(protocolName(protocol))
-                                      .arg(protocolMaxId(protocol))};
+                                      .arg(maxId)};
         if (family && !ids.insert(c.servoId).second)
             return {std::nullopt,
                     QStringLiteral("%1.servo_id = %2: another joint drives the same servo").arg(path).arg(c.servoId)};

@@ -27,8 +27,10 @@ struct ServoTableBuild;
 class ServoTable {
 public:
     /// Checks the robot's calibration against the protocol: families match, IDs in range and unique, every joint
-    /// range maps inside the family's range (and the SSC-32's 500-2500 us), speeds positive.
-    static ServoTableBuild build(const RobotDescription& robot, LinkProtocol protocol);
+    /// range maps inside the family's range (and the SSC-32's 500-2500 us), speeds positive. `maxId`: the highest
+    /// servo id, -1 for the protocol's own (protocolMaxId); the export's pwm servos are a board's pins, not SSC-32
+    /// channels, and the board's own limit is checked there.
+    static ServoTableBuild build(const RobotDescription& robot, LinkProtocol protocol, int maxId = -1);
 
     LinkProtocol protocol() const { return m_protocol; }
     int dof() const { return int(m_jointNames.size()); }
