@@ -9,6 +9,7 @@
 #include "sim/simrobot.h"
 #include "sim/simulator.h"
 #include "sim/simworld.h"
+#include "support/simwalks.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -20,6 +21,7 @@
 #include <thread>
 
 using namespace gs;
+using namespace gs::test;
 
 namespace {
 
@@ -27,53 +29,8 @@ constexpr double kPiRef = std::numbers::pi;
 constexpr double kDeg = kPiRef / 180.0;
 constexpr double kG = 9.81;
 
-/// A gait that holds one pose: `seconds` of frames at `rate`, double support, rooted at the left foot at x = 0.
-Gait holdPose(const RobotDescription& robot, const Eigen::VectorXd& q, double seconds, double rate = 100.0)
-{
-    Gait g;
-    g.robot = robot;
-    const int n = int(std::lround(seconds * rate)) + 1;
-    for (int i = 0; i < n; ++i) {
-        GaitFrame f;
-        f.time = i / rate;
-        f.phase = GaitPhase::DoubleSupport;
-        f.stance = Side::Left;
-        f.stanceX = 0.0;
-        f.angles = q;
-        g.frames.push_back(f);
-    }
-    return g;
-}
-
-Eigen::VectorXd pose(double hip, double knee, double ankle)
-{
-    Eigen::VectorXd q(6);
-    q << hip, knee, ankle, hip, knee, ankle;
-    return q;
-}
-
 /// The default robot's crouch (the built-in walk starts near it): COM over the ankles.
 Eigen::VectorXd crouch() { return pose(0.35, -0.7, 0.35); }
-
-const Gait& builtInWalk()
-{
-    static const Gait gait = [] {
-        const Project p = defaultProject();
-        GaitOutcome o = generateGait(p.robot, p.gait);
-        if (!o.gait)
-            qFatal("built-in walk: %s", qPrintable(o.error));
-        return *o.gait;
-    }();
-    return gait;
-}
-
-SimResult simulate(const Gait& g, const SimSettings& s = {})
-{
-    SimOutcome o = simulateGait(g, s);
-    if (!o.result)
-        qFatal("simulate: %s", qPrintable(o.error));
-    return std::move(*o.result);
-}
 
 }  // namespace
 

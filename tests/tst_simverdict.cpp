@@ -11,6 +11,7 @@
 #include "sim/simulator.h"
 #include "sim/simverdict.h"
 #include "sim/simworld.h"
+#include "support/simwalks.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -23,55 +24,11 @@
 #include <stdexcept>
 
 using namespace gs;
+using namespace gs::test;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-Gait holdPose(const RobotDescription& robot, const Eigen::VectorXd& q, double seconds, double rate = 100.0)
-{
-    Gait g;
-    g.robot = robot;
-    const int n = int(std::lround(seconds * rate)) + 1;
-    for (int i = 0; i < n; ++i) {
-        GaitFrame f;
-        f.time = i / rate;
-        f.angles = q;
-        g.frames.push_back(f);
-    }
-    return g;
-}
-
-Eigen::VectorXd pose(double hip, double knee, double ankle)
-{
-    Eigen::VectorXd q(6);
-    q << hip, knee, ankle, hip, knee, ankle;
-    return q;
-}
-
-Gait walk(double stepLength = 0.04)
-{
-    Project p = defaultProject();
-    p.gait.stepLength = stepLength;
-    GaitOutcome o = generateGait(p.robot, p.gait);
-    if (!o.gait)
-        qFatal("walk: %s", qPrintable(o.error));
-    return *o.gait;
-}
-
-const Gait& builtInWalk()
-{
-    static const Gait g = walk();
-    return g;
-}
-
-SimReport simulate(const Gait& g, const SimSettings& s = {})
-{
-    SimOutcome o = simulateGait(g, s);
-    if (!o.result)
-        qFatal("simulate: %s", qPrintable(o.error));
-    return o.result->report;
-}
 
 const SimCheck& check(const SimReport& r, const char* name)
 {
@@ -123,7 +80,7 @@ private Q_SLOTS:
     /// The built-in walk: six checks, in the documented order, every one met with its default limit.
     void builtInWalkMeetsEveryCheck()
     {
-        const SimReport r = simulate(builtInWalk());
+        const SimReport r = simulate(builtInWalk()).report;
         QStringList names;
         for (const SimCheck& c : r.checks)
             names << c.name;
@@ -306,10 +263,10 @@ private Q_SLOTS:
     /// backward walk with its footprints mirrored forward) is not ok, and distance is the check that fails.
     void walkingBackwardsFailsDistance()
     {
-        Gait g = walk(-0.04);
+        Gait g = projectWalk(-0.04);
         for (GaitFrame& f : g.frames)
             f.stanceX = -f.stanceX;
-        const SimReport r = simulate(g);
+        const SimReport r = simulate(g).report;
         QVERIFY2(r.distance < -0.05, qPrintable(QString::number(r.distance)));
         QVERIFY(r.plannedWalkDistance > 0.05);
         QVERIFY(!r.ok());
@@ -323,7 +280,7 @@ private Q_SLOTS:
         Gait g = builtInWalk();
         for (ServoCalibration& c : g.robot.calibration)
             c.maxSpeed = 1.0 * kDeg;
-        const SimReport r = simulate(g);
+        const SimReport r = simulate(g).report;
         QVERIFY(!r.ok());
         QVERIFY2(!check(r, "tracking").met, qPrintable(check(r, "tracking").detail));
         QVERIFY2(!check(r, "distance").met || r.fell, qPrintable(check(r, "distance").detail));
@@ -333,7 +290,7 @@ private Q_SLOTS:
     /// loads until the fall are reported (finding 3: they were all 0).
     void fallAtTheStartFailsNoFallAndUpright()
     {
-        const SimReport r = simulate(holdPose(defaultRobot(), pose(0.0, 0.0, 45.0 * kDeg), 1.0));
+        const SimReport r = simulate(holdPose(defaultRobot(), pose(0.0, 0.0, 45.0 * kDeg), 1.0)).report;
         QVERIFY(r.fell);
         QVERIFY2(r.fallTime < 0.0, qPrintable(QString::number(r.fallTime)));  // while settling
         QVERIFY(!check(r, "no_fall").met);
@@ -355,7 +312,7 @@ private Q_SLOTS:
             c.maxSpeed = 3600.0 * kDeg;
         SimSettings s;
         s.settleTime = 1.0;
-        const SimReport r = simulate(g, s);
+        const SimReport r = simulate(g, s).report;
         // The knees hold the crouched robot up: about half its weight times the knee's lever each.
         QVERIFY2(r.joints[1].maxTorque > 0.1 && r.joints[4].maxTorque > 0.1,
                  qPrintable(QString::number(r.joints[1].maxTorque)));
@@ -369,7 +326,7 @@ private Q_SLOTS:
         robot.biped.pointMasses = {{QStringLiteral("sandbag"), QStringLiteral("torso_top"), 2.0}};
         for (ServoCalibration& c : robot.calibration)
             c.stallTorque = 0.2;
-        const SimReport r = simulate(holdPose(robot, pose(0.35, -0.7, 0.35), 1.0));
+        const SimReport r = simulate(holdPose(robot, pose(0.35, -0.7, 0.35), 1.0)).report;
         QVERIFY(!check(r, "stall_torque").met);
         QVERIFY(check(r, "stall_torque").value >= 1.0);
         QVERIFY2(check(r, "stall_torque").detail.contains(QLatin1String("s at its stall torque")),
@@ -383,7 +340,7 @@ private Q_SLOTS:
         Gait g = builtInWalk();
         for (GaitFrame& f : g.frames)
             f.phase = GaitPhase::DoubleSupport;
-        const SimReport r = simulate(g);
+        const SimReport r = simulate(g).report;
         QVERIFY2(!check(r, "feet_down").met, qPrintable(check(r, "feet_down").detail));
         QVERIFY(check(r, "feet_down").value > 0.3);  // two swings of ~0.6 s each per foot
         QVERIFY(!r.ok());
@@ -394,7 +351,7 @@ private Q_SLOTS:
     {
         SimSettings s;
         s.verdict.minDistanceShare = 1.5;  // more than the walk goes
-        const SimReport r = simulate(builtInWalk(), s);
+        const SimReport r = simulate(builtInWalk(), s).report;
         QCOMPARE(failed(r), QStringList{QStringLiteral("distance")});
         s.verdict.maxTorqueShare = 2.0;
         QCOMPARE(s.validate(), QStringLiteral("sim.verdict.torque_share = 2: must lie in (0, 1]"));
@@ -427,7 +384,7 @@ private Q_SLOTS:
         for (int b = 0; b < SimRobot::BodyCount; ++b)
             mass += SimRobot::bodyMass(robot.biped, SimRobot::Body(b)).mass;
         const double expected = mass * 9.81 * dh;
-        const SimReport r = simulate(g);
+        const SimReport r = simulate(g).report;
         QVERIFY(!r.fell);
         double work = 0.0;
         for (const SimJointReport& j : r.joints)
@@ -435,7 +392,7 @@ private Q_SLOTS:
         QVERIFY2(work > 0.97 * expected && work < 1.25 * expected,
                  qPrintable(QStringLiteral("work %1 J, M g dh %2 J").arg(work).arg(expected)));
         // Holding still does no work: the same robot held low for 1 s.
-        const SimReport still = simulate(holdPose(robot, low, 1.0));
+        const SimReport still = simulate(holdPose(robot, low, 1.0)).report;
         double held = 0.0;
         for (const SimJointReport& j : still.joints)
             held += j.work;
