@@ -3,6 +3,7 @@
 // order, values, timing, ramps, safety, failures and the emergency stop.
 
 #include "support/linktest.h"
+#include "support/streambench.h"
 
 #include <sys/resource.h>
 
@@ -33,11 +34,7 @@ double cpuSeconds()
 class TestStreamer : public QObject {
     Q_OBJECT
 private Q_SLOTS:
-    void initTestCase()
-    {
-        qRegisterMetaType<gs::StreamReport>();
-        qRegisterMetaType<gs::LinkState>();
-    }
+    void initTestCase() { registerLinkTypes(); }
 
     void streamsEveryFrameInOrderOnTime_data()
     {
@@ -52,18 +49,11 @@ private Q_SLOTS:
         const auto p = LinkProtocol(protocol);
         const RobotDescription robot = robotFor(familyOf(p));
         const LinkTrack track = swayTrack(50.0, 30);
-        Pty pty;
+        StreamBench bench(p, robot, track.poses.front());  // the robot already stands at the first frame
+        auto& [pty, fake, link, done] = bench;
         QVERIFY(pty.ok());
-        FakeServo fake(pty, p);
-        presentAt(fake, robot, p, track.poses.front());  // the robot already stands at the first frame
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, p, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
-        link.play(track);
-        QVERIFY(done.wait(5000));
-        QTest::qWait(30);
-        fake.stop();
+        QVERIFY(bench.start(robot));
+        QVERIFY(bench.playToTheEnd(track));
         const StreamReport r = reportOf(done);
         QCOMPARE(r.end, StreamReport::End::Completed);
         QCOMPARE(r.framesHeld, 0);
@@ -133,20 +123,14 @@ private Q_SLOTS:
         // Text at 50 Hz x 2, three loops: 60 frames, t advancing 10 ms a frame.
         const RobotDescription robot = robotFor(ServoFamily::Pwm);
         LinkTrack track = swayTrack(50.0, 20);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Text);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Text, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(LinkProtocol::Text, robot);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         PlayOptions o;
         o.speed = 2.0;
         o.loops = 3;
         o.homePose = track.poses.front();
-        link.play(track, o);
-        QVERIFY(done.wait(5000));
-        QTest::qWait(30);
-        fake.stop();
+        QVERIFY(bench.playToTheEnd(track, o));
         const StreamReport r = reportOf(done);
         QCOMPARE(r.framesTotal, 60);
         QCOMPARE(r.rampInFrames, 0);
@@ -187,17 +171,10 @@ private Q_SLOTS:
         Eigen::VectorXd read = track.poses.front();
         read[0] += 30 * kDeg;  // left hip 30 deg ahead of the first frame
         read[4] -= 20 * kDeg;  // right knee 20 deg more bent
-        Pty pty;
-        FakeServo fake(pty, p);
-        presentAt(fake, robot, p, read);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, p, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
-        link.play(track);
-        QVERIFY(done.wait(5000));
-        QTest::qWait(30);
-        fake.stop();
+        StreamBench bench(p, robot, read);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
+        QVERIFY(bench.playToTheEnd(track));
         const StreamReport r = reportOf(done);
         QCOMPARE(r.end, StreamReport::End::Completed);
         QCOMPARE(r.framesSent + r.framesSkipped, 10);
@@ -260,20 +237,14 @@ private Q_SLOTS:
             track.poses[size_t(k)][1] = 5 * kDeg;  // left knee beyond its 0 deg limit
         for (int k = 25; k < 40; ++k)
             track.poses[size_t(k)][0] += 40 * kDeg;  // left hip: a 40 deg jump, then it stays there
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Ssc32);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Ssc32, robot));
+        StreamBench bench(LinkProtocol::Ssc32, robot);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         QStringList log;
         connect(&link, &GaitStreamer::logLine, this, [&](const QString& l) { log << l; });
-        QSignalSpy done(&link, &GaitStreamer::finished);
         PlayOptions o;
         o.homePose = track.poses.front();
-        link.play(track, o);
-        QVERIFY(done.wait(5000));
-        QTest::qWait(30);
-        fake.stop();
+        QVERIFY(bench.playToTheEnd(track, o));
         const StreamReport r = reportOf(done);
         QCOMPARE(r.framesHeld, 3);
         // 40 deg at 300 deg/s: 3 deg a frame, about 14 frames to get there, give or take what the sway (under
@@ -354,13 +325,9 @@ private Q_SLOTS:
         const auto p = LinkProtocol(protocol);
         const RobotDescription robot = robotFor(familyOf(p));
         const LinkTrack track = swayTrack(50.0, 500);  // 20 ms frames, 10 s
-        Pty pty;
-        FakeServo fake(pty, p);
-        presentAt(fake, robot, p, track.poses.front());
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, p, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(p, robot, track.poses.front());
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         PlayOptions o;
         o.homePose = track.poses.front();
         link.play(track, o);
@@ -408,12 +375,9 @@ private Q_SLOTS:
         Eigen::VectorXd pose(6);
         pose << 20, -75, 12, -30, -5, -44;
         pose *= kDeg;
-        Pty pty;
-        FakeServo fake(pty, p);
-        presentAt(fake, robot, p, pose);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, p, robot));
+        StreamBench bench(p, robot, pose);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         QSignalSpy got(&link, &GaitStreamer::captured);
         link.capture();
         QVERIFY(got.wait(2000));
@@ -435,14 +399,10 @@ private Q_SLOTS:
     {
         QFETCH(int, answer);
         const RobotDescription robot = robotFor(ServoFamily::DxlX);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, swayTrack(100, 1).poses[0]);
+        StreamBench bench(LinkProtocol::Dxl2, robot, swayTrack(100, 1).poses[0]);
+        auto& [pty, fake, link, done] = bench;
         fake.setAnswer(FakeServo::Answer(answer));
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl2, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        QVERIFY(bench.start(robot));
         link.play(swayTrack(100.0, 10));
         QVERIFY(done.wait(3000));
         fake.stop();
@@ -497,12 +457,9 @@ private Q_SLOTS:
     {
         const RobotDescription robot = robotFor(ServoFamily::Pwm);
         const LinkTrack track = swayTrack(100.0, 30);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Ssc32);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Ssc32, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(LinkProtocol::Ssc32, robot);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         PlayOptions o;
         o.homePose = track.poses.front();
         link.play(track, o);
@@ -530,12 +487,9 @@ private Q_SLOTS:
     {
         const RobotDescription robot = robotFor(ServoFamily::Pwm);
         const LinkTrack track = swayTrack(100.0, 500);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Ssc32);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Ssc32, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(LinkProtocol::Ssc32, robot);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         PlayOptions o;
         o.homePose = track.poses.front();
         Eigen::VectorXd exit = Eigen::VectorXd::Zero(6);
@@ -562,11 +516,9 @@ private Q_SLOTS:
     void liveModeIsRateLimitedAndSafe()
     {
         const RobotDescription robot = robotFor(ServoFamily::Pwm);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Ssc32);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Ssc32, robot));
+        StreamBench bench(LinkProtocol::Ssc32, robot);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         const Eigen::VectorXd home = swayTrack(100, 1).poses[0];
         PlayOptions o;
         o.homePose = home;

@@ -5,6 +5,7 @@
 
 #include "link/linksafety.h"
 #include "support/linktest.h"
+#include "support/streambench.h"
 
 #include <fcntl.h>
 
@@ -37,11 +38,7 @@ RobotDescription axRobot() { return robotFor(ServoFamily::DxlAx); }
 class TestStreamerSafety : public QObject {
     Q_OBJECT
 private Q_SLOTS:
-    void initTestCase()
-    {
-        qRegisterMetaType<gs::StreamReport>();
-        qRegisterMetaType<gs::LinkState>();
-    }
+    void initTestCase() { registerLinkTypes(); }
 
     void emergencyStopGetsOutFirstAfterAStall()
     {
@@ -50,13 +47,9 @@ private Q_SLOTS:
         // may reach the servos before the torque-off, and the torque-off must come within 2 frame periods.
         const RobotDescription robot = robotFor(ServoFamily::DxlX);
         const LinkTrack track = swayTrack(200.0, 2000);  // 10 s
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, track.poses.front());
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl2, robot, 115200));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(LinkProtocol::Dxl2, robot, track.poses.front());
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot, 115200));
         link.play(track);
         QTRY_COMPARE_WITH_TIMEOUT(link.state(), LinkState::Playing, 3000);
         QTest::qWait(200);
@@ -89,13 +82,9 @@ private Q_SLOTS:
     {
         const RobotDescription robot = robotFor(ServoFamily::DxlX);
         const LinkTrack track = swayTrack(100.0, 1000);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, track.poses.front());
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl2, robot, 115200));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(LinkProtocol::Dxl2, robot, track.poses.front());
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot, 115200));
         QSignalSpy errors(&link, &GaitStreamer::linkError);
         link.play(track);
         QTRY_COMPARE_WITH_TIMEOUT(link.state(), LinkState::Playing, 3000);
@@ -126,17 +115,10 @@ private Q_SLOTS:
         // 200 Hz x 44 bytes = 8800 bytes/s; 9600 baud carries 960 (768 at 80%); 8800 / 0.8 = 11000 bytes/s, so
         // 110000 baud: the first common rate above is 115200. Nothing at all is written.
         const RobotDescription robot = robotFor(ServoFamily::DxlX);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, swayTrack(200, 1).poses[0]);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl2, robot, 9600));
-        QSignalSpy done(&link, &GaitStreamer::finished);
-        link.play(swayTrack(200.0, 100));
-        QVERIFY(done.wait(2000));
-        QTest::qWait(50);
-        fake.stop();
+        StreamBench bench(LinkProtocol::Dxl2, robot, swayTrack(200, 1).poses[0]);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot, 9600));
+        QVERIFY(bench.playToTheEnd(swayTrack(200.0, 100), {}, 2000, 50));
         const StreamReport r = reportOf(done);
         QCOMPARE(r.end, StreamReport::End::Refused);
         for (const char* want :
@@ -165,18 +147,12 @@ private Q_SLOTS:
             track.poses[size_t(k)][1] = 5 * kDeg;
         for (int k = 15; k < 40; ++k)
             track.poses[size_t(k)][0] += 40 * kDeg;
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Ssc32);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Ssc32, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(LinkProtocol::Ssc32, robot);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         PlayOptions o;
         o.homePose = track.poses.front();
-        link.play(track, o);
-        QVERIFY(done.wait(5000));
-        QTest::qWait(30);
-        fake.stop();
+        QVERIFY(bench.playToTheEnd(track, o));
         QCOMPARE(reportOf(done).framesHeld, 5);
         const std::vector<Frame> frames = decodeFrames(fake.chunks(), LinkProtocol::Ssc32);
         double biggest = 0;
@@ -228,12 +204,10 @@ private Q_SLOTS:
         // Qt 6.4's read notification touched nothing of the port after readyRead, so ASan stayed quiet; the test
         // pins the path and the outcome, and runs in the sanitizer tree for any Qt that does touch it.)
         const RobotDescription robot = robotFor(ServoFamily::DxlX);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, swayTrack(100, 1).poses[0]);
+        StreamBench bench(LinkProtocol::Dxl2, robot, swayTrack(100, 1).poses[0]);
+        auto& [pty, fake, link, done] = bench;
         fake.stallBeforeReply(6);
-        fake.start();
-        GaitStreamer link;
+        fake.start();  // connected below with a write timeout of its own
         QStringList log;
         connect(&link, &GaitStreamer::logLine, this, [&](const QString& l) { log << l; });
         LinkSettings s;
@@ -243,7 +217,6 @@ private Q_SLOTS:
         s.writeTimeoutMs = 0;
         link.connectPort(s);
         QTRY_COMPARE_WITH_TIMEOUT(link.state(), LinkState::Idle, 2000);
-        QSignalSpy done(&link, &GaitStreamer::finished);
         link.play(swayTrack(100.0, 10));
         QVERIFY(done.wait(3000));
         QTRY_COMPARE(link.state(), LinkState::Failed);
@@ -264,13 +237,10 @@ private Q_SLOTS:
     void captureOfAVanishedControllerSaysSo()
     {
         const RobotDescription robot = robotFor(ServoFamily::DxlX);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, swayTrack(100, 1).poses[0]);
+        StreamBench bench(LinkProtocol::Dxl2, robot, swayTrack(100, 1).poses[0]);
+        auto& [pty, fake, link, done] = bench;
         fake.closeAfterReplies(2);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl2, robot));
+        QVERIFY(bench.start(robot));
         QSignalSpy failed(&link, &GaitStreamer::captureFailed);
         link.capture();
         QVERIFY(failed.wait(2000));
@@ -288,13 +258,9 @@ private Q_SLOTS:
         Eigen::VectorXd exit = Eigen::VectorXd::Zero(6);
         exit[1] = -20 * kDeg;
         exit[4] = -20 * kDeg;
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, track.poses.front());
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl2, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(LinkProtocol::Dxl2, robot, track.poses.front());
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         PlayOptions o;
         o.exitPose = exit;
         link.play(track, o);
@@ -345,13 +311,9 @@ private Q_SLOTS:
     void aDynamixelPlayAtLowRateArmsALongEnoughWatchdog()
     {
         const RobotDescription robot = robotFor(ServoFamily::DxlX);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, swayTrack(5, 1).poses[0]);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl2, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        StreamBench bench(LinkProtocol::Dxl2, robot, swayTrack(5, 1).poses[0]);
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot));
         PlayOptions o;
         o.speed = 10.0;
         link.play(swayTrack(5.0, 10), o);
@@ -366,14 +328,10 @@ private Q_SLOTS:
     void theAlertBitRefusesThePlayNamingServoAndBit()
     {
         const RobotDescription robot = robotFor(ServoFamily::DxlX);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl2);
-        presentAt(fake, robot, LinkProtocol::Dxl2, swayTrack(100, 1).poses[0]);
+        StreamBench bench(LinkProtocol::Dxl2, robot, swayTrack(100, 1).poses[0]);
+        auto& [pty, fake, link, done] = bench;
         fake.setErrorByte(0x80);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl2, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        QVERIFY(bench.start(robot));
         link.play(swayTrack(100.0, 10));
         QVERIFY(done.wait(3000));
         fake.stop();
@@ -402,13 +360,10 @@ private Q_SLOTS:
         QFETCH(QString, says);
         const auto p = LinkProtocol(protocol);
         const RobotDescription robot = robotFor(familyOf(p));
-        Pty pty;
-        FakeServo fake(pty, p);
-        presentAt(fake, robot, p, swayTrack(100, 1).poses[0]);
+        StreamBench bench(p, robot, swayTrack(100, 1).poses[0]);
+        auto& [pty, fake, link, done] = bench;
         fake.setPosition(robot.calibration[0].servoId, value);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, p, robot));
+        QVERIFY(bench.start(robot));
         QSignalSpy got(&link, &GaitStreamer::captured);
         QSignalSpy failed(&link, &GaitStreamer::captureFailed);
         link.capture();
@@ -433,14 +388,10 @@ private Q_SLOTS:
         QFETCH(bool, accepted);
         const RobotDescription robot = axRobot();
         LinkTrack track = swayTrack(100.0, 10);
-        Pty pty;
-        FakeServo fake(pty, LinkProtocol::Dxl1);
-        presentAt(fake, robot, LinkProtocol::Dxl1, track.poses.front());
+        StreamBench bench(LinkProtocol::Dxl1, robot, track.poses.front());
+        auto& [pty, fake, link, done] = bench;
         fake.setPosition(robot.calibration[1].servoId, kneeCounts);
-        fake.start();
-        GaitStreamer link;
-        QVERIFY(connectTo(link, pty, LinkProtocol::Dxl1, robot));
-        QSignalSpy done(&link, &GaitStreamer::finished);
+        QVERIFY(bench.start(robot));
         link.play(track);
         QVERIFY(done.wait(5000));
         fake.stop();

@@ -37,6 +37,8 @@ public:
     }
     ~FakeServo() { stop(); }
 
+    LinkProtocol protocol() const { return m_protocol; }
+
     void setPosition(int id, int value)
     {
         std::lock_guard l(m_mutex);

@@ -169,6 +169,13 @@ inline bool sameValues(const std::vector<double>& a, const std::vector<double>& 
     return true;
 }
 
+/// What the link's queued signals carry, for QSignalSpy (a suite's initTestCase).
+inline void registerLinkTypes()
+{
+    qRegisterMetaType<StreamReport>();
+    qRegisterMetaType<LinkState>();
+}
+
 inline StreamReport reportOf(const QSignalSpy& spy) { return spy.at(0).at(0).value<StreamReport>(); }
 
 inline ServoFamily familyOf(LinkProtocol p) { return protocolFamily(p).value_or(ServoFamily::Pwm); }
