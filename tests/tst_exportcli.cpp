@@ -144,6 +144,49 @@ private Q_SLOTS:
         QVERIFY(!QFileInfo::exists(out));
     }
 
+    void aLongLoopNeedsNoMemoryPerFrame_data()
+    {
+        QTest::addColumn<QString>("command");
+        QTest::addRow("export --loop 65535") << "export";
+        QTest::addRow("stream --dry-run, 3 million frames") << "stream";
+    }
+    void aLongLoopNeedsNoMemoryPerFrame()
+    {
+#ifdef GAITSWARM_SANITIZED
+        QSKIP("AddressSanitizer reserves more address space than the limit this test sets");
+#endif
+        // Both kept every frame of every loop (80 bytes and more each): 65535 loops of this walk asked for hundreds
+        // of megabytes and a bad_alloc ended the program (exit 134). Run here in 300 MB of address space.
+        QFETCH(QString, command);
+        const gs::GaitLoad g = gs::loadGaitJson(m_walk);
+        QVERIFY(g.gait);
+        const QString loops = command == QLatin1String("export") ? QStringLiteral("65535")
+                                                                 : QString::number(3000000 / g.gait->frames.size() + 1);
+        const QString out = m_dir.filePath(QStringLiteral("long.h"));
+        QStringList args{command, QStringLiteral("--gait"), m_walk, QStringLiteral("--loop"), loops};
+        if (command == QLatin1String("export"))
+            args << QStringLiteral("--format") << QStringLiteral("c-header") << QStringLiteral("--protocol")
+                 << QStringLiteral("pwm") << QStringLiteral("--out") << out;
+        else
+            args << QStringLiteral("--protocol") << QStringLiteral("ssc32") << QStringLiteral("--dry-run");
+        QProcess p;
+        p.setStandardOutputFile(QProcess::nullDevice());
+        p.start(QStringLiteral("sh"),
+                QStringList{QStringLiteral("-c"), QStringLiteral("ulimit -v 300000 && exec \"$0\" \"$@\""),
+                            QStringLiteral(GAITSWARM_CLI)} +
+                    args);
+        QVERIFY(p.waitForFinished(60000));
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, err.constData());
+        if (command == QLatin1String("export"))
+            QVERIFY(readAll(out).contains(QByteArray(", 65535 loop(s)")));
+        else
+            QVERIFY2(err.contains(QStringLiteral("dry run: %1 frames")
+                                      .arg(loops.toLongLong() * qsizetype(g.gait->frames.size()))
+                                      .toUtf8()),
+                     err.constData());
+    }
+
     void outOfRangeFrameIsRefusedAndTheOldFileKept()
     {
         // A robot whose knees stop at -58 deg (limits and calibration): the walk's knees pass it mid-walk.

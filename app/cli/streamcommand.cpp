@@ -33,20 +33,21 @@ const QStringList kProtocols = {QStringLiteral("ssc32"), QStringLiteral("dxl1"),
 int dumpFrames(const LinkSettings& s, const LinkTrack& track, const PlayOptions& o)
 {
     const ServoTableBuild b = ServoTable::build(s.robot, s.protocol);
-    const DryRun d = dryRun(*b.table, track, o, s.maestroMultipleTargets);
-    if (!d.error.isEmpty())
-        throw BadInput{d.error};
     QTextStream out(stdout);
     QTextStream err(stderr);
-    for (size_t k = 0; k < d.frames.size(); ++k) {
-        const DryRunFrame& f = d.frames[k];
+    long long k = 0;
+    // Printed as made: a --loop of a million keeps nothing per frame.
+    const DryRun d = dryRun(*b.table, track, o, s.maestroMultipleTargets, [&](const DryRunFrame& f) {
         out << QString::number(f.timeS, 'f', 4) << ' ' << f.bytes.toHex(' ').toUpper() << '\n';
         if (f.verdict != MotionGuard::Verdict::Sent)
             err << "frame " << k << ": " << f.reason << '\n';
-    }
+        ++k;
+    });
     out.flush();
+    if (!d.error.isEmpty())
+        throw BadInput{d.error};
     err << QStringLiteral("dry run: %1 frames, %2 held, %3 slowed (%4, no port opened)\n")
-               .arg(d.frames.size())
+               .arg(k)
                .arg(d.held)
                .arg(d.slowed)
                .arg(protocolName(s.protocol));

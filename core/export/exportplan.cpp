@@ -5,6 +5,7 @@
 #include "link/gaitstreamer.h"
 #include "link/motionguard.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gs {
@@ -57,7 +58,10 @@ ExportPlanBuild buildExportPlan(const Gait& gait, const RobotDescription& robot,
     const ServoTable& table = *b.table;
     const LinkTrack track = trackFromGait(gait);
     PlayOptions o;
-    o.loops = loops;
+    // The guard's state entering a frame is the pose it last sent, nothing else: when the second loop repeats the
+    // first, every later loop repeats it too. Two loops decide what N loops would, in the memory of two (65535 loops
+    // of a 300-frame walk were 20 million frames, 4.4 GB, before).
+    o.loops = std::min(loops, 2);
     const DryRun d = dryRun(table, track, o);
     if (!d.error.isEmpty())
         return {std::nullopt, d.error};

@@ -4,7 +4,8 @@
 
 namespace gs {
 
-DryRun dryRun(const ServoTable& table, const LinkTrack& track, const PlayOptions& options, bool maestroMultiple)
+DryRun dryRun(const ServoTable& table, const LinkTrack& track, const PlayOptions& options, bool maestroMultiple,
+              const DryRunSink& sink)
 {
     DryRun out;
     if (track.poses.empty() || !(track.rateHz > 0.0) || !(options.speed > 0.0) || options.loops < 1) {
@@ -34,7 +35,8 @@ DryRun dryRun(const ServoTable& table, const LinkTrack& track, const PlayOptions
     const double period = 1.0 / (track.rateHz * options.speed);
     const int moveMs = int(roundHalfAway(period * 1000.0));
     const long long total = (long long)track.poses.size() * options.loops;
-    out.frames.reserve(size_t(total));
+    if (!sink)
+        out.frames.reserve(size_t(total));
     const double moveS = commandedMoveS(table.protocol(), period, period);
     for (long long k = 0; k < total; ++k) {
         DryRunFrame f;
@@ -50,7 +52,10 @@ DryRun dryRun(const ServoTable& table, const LinkTrack& track, const PlayOptions
             return out;
         }
         f.pose = guard.last();
-        out.frames.push_back(std::move(f));
+        if (sink)
+            sink(f);
+        else
+            out.frames.push_back(std::move(f));
     }
     return out;
 }

@@ -10,6 +10,7 @@
 #include <QByteArray>
 #include <QString>
 
+#include <functional>
 #include <vector>
 
 namespace gs {
@@ -23,12 +24,18 @@ struct DryRunFrame {
 };
 
 struct DryRun {
-    std::vector<DryRunFrame> frames;  ///< one per gait frame and loop
-    int held = 0, slowed = 0;
+    std::vector<DryRunFrame> frames;  ///< one per gait frame and loop (none when a sink took them)
+    long long held = 0, slowed = 0;
     QString error;  ///< a bad track or options (then frames is empty)
 };
 
+/// Takes each frame as it is made, in order, instead of DryRun::frames: a walk looped a million times needs no
+/// memory per frame.
+using DryRunSink = std::function<void(const DryRunFrame&)>;
+
+/// Every frame of `track`, `options.loops` times. With `sink`, the frames go to it and DryRun::frames stays empty;
+/// an encoder error stops it (after the frames before it were given).
 DryRun dryRun(const ServoTable& table, const LinkTrack& track, const PlayOptions& options,
-              bool maestroMultipleTargets = true);
+              bool maestroMultipleTargets = true, const DryRunSink& sink = {});
 
 }  // namespace gs
