@@ -136,6 +136,26 @@ private Q_SLOTS:
         QCOMPARE(b.fittingBaud, 115200);
     }
 
+    void moreFramesThanAReportCountsAreRefused()
+    {
+        // 3000 frames x a million loops (both allowed on their own: `stream --loop` takes up to 1000000) is 3e9
+        // frames: StreamReport's int counts would overflow (undefined), and the play would run for 8 hours.
+        const RobotDescription robot = robotFor(ServoFamily::DxlX);
+        const LinkTrack track = swayTrack(100.0, 3000);
+        StreamBench bench(LinkProtocol::Dxl2, robot, track.poses.front());
+        auto& [pty, fake, link, done] = bench;
+        QVERIFY(bench.start(robot, 1000000));
+        PlayOptions o;
+        o.loops = 1000000;
+        QVERIFY(bench.playToTheEnd(track, o, 2000));
+        const StreamReport r = reportOf(done);
+        QCOMPARE(r.end, StreamReport::End::Refused);
+        QCOMPARE(r.reason, QStringLiteral("3000 frames x 1000000 loops: more frames than a stream counts "
+                                          "(2147483647); fewer loops"));
+        QCOMPARE(r.framesTotal, std::numeric_limits<int>::max());
+        QCOMPARE(link.state(), LinkState::Idle);
+    }
+
     void noFrameMovesFasterAfterHeldFrames()
     {
         // Frames 10-14 out of range (held: the last pose re-sent each period), then the hip 40 deg away. Every frame

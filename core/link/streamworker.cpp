@@ -223,7 +223,8 @@ void StreamWorker::refuse(const QString& reason)
     StreamReport r;
     r.end = StreamReport::End::Refused;
     r.reason = reason;
-    r.framesTotal = int(m_track.poses.size()) * std::max(1, m_options.loops);
+    r.framesTotal = int(std::min<long long>(std::numeric_limits<int>::max(),
+                                            (long long)m_track.poses.size() * std::max(1, m_options.loops)));
     m_playing = false;
     Q_EMIT finished(r);
 }
@@ -244,6 +245,11 @@ void StreamWorker::play(const LinkTrack& track, const PlayOptions& options)
         return refuse(QStringLiteral("speed %1: must lie in (0, 10]").arg(options.speed));
     if (options.loops < 1)
         return refuse(QStringLiteral("loops %1: must be at least 1").arg(options.loops));
+    if ((long long)track.poses.size() * options.loops > std::numeric_limits<int>::max())
+        return refuse(QStringLiteral("%1 frames x %2 loops: more frames than a stream counts (%3); fewer loops")
+                          .arg(track.poses.size())
+                          .arg(options.loops)
+                          .arg(std::numeric_limits<int>::max()));
     if (!(options.rampSpeedScale > 0.0 && options.rampSpeedScale <= 1.0))
         return refuse(QStringLiteral("ramp speed scale %1: must lie in (0, 1]").arg(options.rampSpeedScale));
     for (size_t k = 0; k < track.poses.size(); ++k)
