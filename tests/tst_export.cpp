@@ -186,6 +186,19 @@ private Q_SLOTS:
         wide.calibration[5].servoId = 16;
         QTest::addRow("pca9685 channel") << walk << wide << sketch
                                          << QStringLiteral("right_ankle: servo_id 16: a PCA9685 has channels 0-15");
+        // Espressif's ESP32 output mask: GPIO 34-39 are inputs only, 24 does not exist.
+        ExportRequest module;
+        module.format = ExportFormat::MicroPython;
+        module.protocol = ExportProtocol::Pwm;
+        for (const int gpio : {34, 39, 24}) {
+            RobotDescription onInput = pwm;
+            onInput.calibration[5].servoId = gpio;
+            QTest::addRow("esp32 gpio %d", gpio)
+                << walk << onInput << module
+                << QStringLiteral("right_ankle: servo_id %1: the esp32's GPIO %1 cannot drive a servo (GPIO 34-39 "
+                                  "are inputs only, 20, 24 and 28-31 do not exist)")
+                       .arg(gpio);
+        }
         Gait longWalk = walk;
         while (longWalk.frames.size() < 3000)
             longWalk.frames.push_back(walk.frames[longWalk.frames.size() % walk.frames.size()]);
@@ -218,14 +231,14 @@ private Q_SLOTS:
 
     void everyPinTheDocsGiveExports_data()
     {
-        // docs/export.md: a pwm servo_id is the pin (Uno 0-19, Mega 0-69), the GPIO (ESP32 0-39, RP2040 0-29);
-        // the SSC-32's channels 0-31 do not apply.
+        // docs/export.md: a pwm servo_id is the pin (Uno 0-19, Mega 0-69), the GPIO (ESP32 0-33 that can output,
+        // RP2040 0-29); the SSC-32's channels 0-31 do not apply.
         QTest::addColumn<ExportFormat>("format");
         QTest::addColumn<ExportBoard>("board");
         QTest::addColumn<int>("pin");
         QTest::addRow("mega pin 69") << ExportFormat::Arduino << ExportBoard::Mega << 69;
         QTest::addRow("mega pin 40") << ExportFormat::Arduino << ExportBoard::Mega << 40;
-        QTest::addRow("esp32 gpio 39") << ExportFormat::MicroPython << ExportBoard::Esp32 << 39;
+        QTest::addRow("esp32 gpio 33") << ExportFormat::MicroPython << ExportBoard::Esp32 << 33;
         QTest::addRow("header pin 200") << ExportFormat::CHeader << ExportBoard::Mega << 200;
     }
     void everyPinTheDocsGiveExports()

@@ -55,6 +55,13 @@ QString combinationProblem(const ExportRequest& r, ExportBoard board)
     return QString();
 }
 
+/// Espressif's ESP32 output GPIO mask (SOC_GPIO_VALID_OUTPUT_GPIO_MASK): 0-33 but 20, 24 and 28-31, which the chip
+/// does not have; 34-39 are inputs only.
+bool esp32CanOutput(int gpio)
+{
+    return gpio >= 0 && gpio <= 33 && gpio != 20 && gpio != 24 && !(gpio >= 28 && gpio <= 31);
+}
+
 /// Empty when every servo id fits the board or driver (pins, PCA9685 channels, Maestro channels).
 QString idProblem(const ExportRequest& r, ExportBoard board, const ExportPlan& p)
 {
@@ -73,9 +80,16 @@ QString idProblem(const ExportRequest& r, ExportBoard board, const ExportPlan& p
         maxId = board == ExportBoard::Esp32 ? 39 : 29;
         what = QStringLiteral("the %1 has GPIO 0-%2").arg(name(board)).arg(maxId);
     }
-    for (int i = 0; i < p.servoCount(); ++i)
-        if (p.servoIds[size_t(i)] > maxId)
-            return QStringLiteral("%1: servo_id %2: %3").arg(p.jointNames[i]).arg(p.servoIds[size_t(i)]).arg(what);
+    for (int i = 0; i < p.servoCount(); ++i) {
+        const int id = p.servoIds[size_t(i)];
+        if (id > maxId)
+            return QStringLiteral("%1: servo_id %2: %3").arg(p.jointNames[i]).arg(id).arg(what);
+        if (r.format == ExportFormat::MicroPython && board == ExportBoard::Esp32 && !esp32CanOutput(id))
+            return QStringLiteral("%1: servo_id %2: the esp32's GPIO %2 cannot drive a servo (GPIO 34-39 are inputs "
+                                  "only, 20, 24 and 28-31 do not exist)")
+                .arg(p.jointNames[i])
+                .arg(id);
+    }
     return QString();
 }
 
