@@ -35,6 +35,7 @@ class TestUrdfCli : public QObject {
 private Q_SLOTS:
     void importsAndOtherCommandsTakeTheRobot();
     void printsJson();
+    void aFailedWriteIsNotReportedImported();
     void findsMeshesThroughThePackagePath();
     void refusesAndWritesNothing_data();
     void refusesAndWritesNothing();
@@ -73,6 +74,23 @@ void TestUrdfCli::printsJson()
     QVERIFY(o.value("joints").toArray().at(0).toObject().value("why").toString().startsWith("--map"));
     QCOMPARE(o.value("lengths_m").toObject().value("thigh").toDouble(), 0.1);
     QCOMPARE(o.value("sides_from").toString(), QStringLiteral("--map"));
+}
+
+void TestUrdfCli::aFailedWriteIsNotReportedImported()
+{
+    // A disk that fills during the write (a file size limit of one 512-byte block, SIGXFSZ ignored so the write
+    // fails with EFBIG): exit 2, the reason on stderr, and no JSON saying "imported" for a file that is not there.
+    QTemporaryDir dir;
+    const QString out = dir.filePath("p.json");
+    QProcess p;
+    p.start("sh", {"-c", "trap '' XFSZ; ulimit -f 1 && exec \"$0\" \"$@\"", GAITSWARM_CLI, "import-urdf",
+                   kDir + "planar6.urdf", "--out", out, "--json"});
+    QVERIFY(p.waitForFinished(60000));
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QCOMPARE(p.exitCode(), 2);
+    QVERIFY2(err.contains("cannot write"), qPrintable(err));
+    QCOMPARE(p.readAllStandardOutput(), QByteArray());
+    QVERIFY(!QFile::exists(out));
 }
 
 void TestUrdfCli::findsMeshesThroughThePackagePath()

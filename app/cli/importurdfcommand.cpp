@@ -86,13 +86,18 @@ int runImportUrdf(const QStringList& arguments)
     const UrdfImport r = importUrdf(urdf, options);
     QTextStream stdOut(stdout);
     const bool json = p.isSet(QStringLiteral("json"));
-    if (json)
-        stdOut << QJsonDocument(importReportJson(r)).toJson(QJsonDocument::Compact) << '\n';
-    if (!r.robot)
+    const auto printJson = [&] { stdOut << QJsonDocument(importReportJson(r)).toJson(QJsonDocument::Compact) << '\n'; };
+    if (!r.robot) {
+        if (json)
+            printJson();  // "status": "refused", with the refusal
         throw BadInput{QStringLiteral("refused: ") + r.refusal};
+    }
+    // Written first: a report saying "imported" must mean the file is there.
     if (const QString e = saveRobotFile(*r.robot, out); !e.isEmpty())
         throw BadInput{e};
-    if (!json)
+    if (json)
+        printJson();
+    else
         stdOut << importReportText(r) << "Written: " << out << '\n';
     return ExitConverged;
 }
