@@ -163,6 +163,7 @@ private Q_SLOTS:
     void hostileNumbersAreRefused_data();
     void hostileNumbersAreRefused();
     void servoLimitsAreMovedIntoTheRobotFileRange();
+    void rangesPastATurnAreNarrowed();
     void mapOverridesTheDetection();
     void legChoice();
     void sideOfNames_data();
@@ -507,6 +508,26 @@ void TestUrdf::servoLimitsAreMovedIntoTheRobotFileRange()
              qPrintable(r.warnings.join('\n')));
     QVERIFY(r.warnings.contains(R"(joint "l_ankle": <limit effort="0.001"> is 0.001 N m, outside what a robot file )"
                                 R"(takes [0.01, 100] N m: 0.01 N m used)"));
+    QCOMPARE(saveRobotFile(*r.robot, dir.filePath("t.json")), QString());
+    QVERIFY(loadRobotFile(dir.filePath("t.json")).robot);
+}
+
+void TestUrdf::rangesPastATurnAreNarrowed()
+{
+    // Exporters write +-7 rad (401 deg) for joints that are free in practice; a robot file takes [-360, 360] deg and a
+    // 360-degree servo a turn. Both hips: the import keeps [-180, 180] deg and says so (it was refused as
+    // "joints.hip.min_deg = -401.070456592").
+    QTemporaryDir dir;
+    const QString path = dir.filePath("t.urdf");
+    QVERIFY(writePlanar6With(R"(lower="-1.5" upper="1.0")", R"(lower="-7" upper="7")", path, 2));
+    const UrdfImport r = importUrdf(path, {});
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QCOMPARE(r.robot->biped.hip.minRad, -kHalfTurn);
+    QCOMPARE(r.robot->biped.hip.maxRad, kHalfTurn);
+    QCOMPARE(r.robot->biped.knee.minRad, -2.2);  // as written: every axis +y, sign -1
+    QVERIFY2(
+        r.warnings.contains("the hip range [-401.07, 401.07] deg is more than a turn: narrowed to [-180, 180] deg"),
+        qPrintable(r.warnings.join('\n')));
     QCOMPARE(saveRobotFile(*r.robot, dir.filePath("t.json")), QString());
     QVERIFY(loadRobotFile(dir.filePath("t.json")).robot);
 }

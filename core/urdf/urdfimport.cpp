@@ -85,6 +85,25 @@ std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStrin
     return out;
 }
 
+/// A pitch range more than a turn wide, or with an end past a turn (exporters write +-2 pi and more for joints
+/// that are free in practice), narrowed to [-180, 180] deg: the most a leg joint can use, and what a 360-degree
+/// servo can take. Said in `warnings`; a range that does not meet [-180, 180] is left for the validation to name.
+void narrowToOneTurn(BipedDescription& b, QStringList& warnings)
+{
+    const std::pair<const char*, JointSpec*> joints[] = {{"hip", &b.hip}, {"knee", &b.knee}, {"ankle", &b.ankle}};
+    for (const auto& [name, j] : joints) {
+        const bool tooWide =
+            j->maxRad - j->minRad > 2.0 * kPi || std::abs(j->minRad) > 2.0 * kPi || std::abs(j->maxRad) > 2.0 * kPi;
+        const double lo = std::max(j->minRad, -kPi), hi = std::min(j->maxRad, kPi);
+        if (!tooWide || lo > hi)
+            continue;
+        warnings << QStringLiteral("the %1 range [%2, %3] deg is more than a turn: narrowed to [%4, %5] deg")
+                        .arg(QLatin1String(name), deg(j->minRad), deg(j->maxRad), deg(lo), deg(hi));
+        j->minRad = lo;
+        j->maxRad = hi;
+    }
+}
+
 QString sourceText(const UrdfImport& r, const UrdfImportOptions& o)
 {
     const SagittalProjection& p = r.projection;
@@ -183,6 +202,7 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
     for (auto it = meshProblems.begin(); it != meshProblems.end(); ++it)
         r.warnings << it.value();
     r.warnings << r.projection.warnings;
+    narrowToOneTurn(r.projection.biped, r.warnings);
     RobotDescription robot;
     robot.name = urdf.name;
     robot.type = RobotType::Biped;
