@@ -116,6 +116,77 @@ private Q_SLOTS:
         QVERIFY(!QFileInfo::exists(out));
     }
 
+    void robotProblemNamesTheRobotFile_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::addRow("servo family") << QStringList{"--format", "c-header", "--protocol", "dxl2"}
+                                      << "other.json: calibration[0].servo = pwm: dxl2 drives dxl_x servos (left_hip)";
+        QTest::addRow("servo id") << QStringList{"--format", "arduino", "--protocol", "pwm", "--pwm-driver", "pca9685"}
+                                  << "other.json: right_ankle: servo_id 16: a PCA9685 has channels 0-15";
+    }
+    void robotProblemNamesTheRobotFile()
+    {
+        // The gait holds a robot that exports; the --robot file given instead is the one at fault.
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        gs::RobotDescription other = gs::test::pwmRobot();
+        other.calibration[5].servoId = 16;
+        const QString robot = m_dir.filePath(QStringLiteral("other.json"));
+        QCOMPARE(gs::saveRobotFile(other, robot), QString());
+        const QString out = m_dir.filePath(QStringLiteral("other.out"));
+        const Run r = cli(QStringList{QStringLiteral("export"), QStringLiteral("--gait"), m_walk,
+                                      QStringLiteral("--robot"), robot, QStringLiteral("--out"), out} +
+                          args);
+        QCOMPARE(r.code, 2);
+        const QString want = m_dir.filePath(message);
+        QVERIFY2(r.err.contains(want.toUtf8()), r.err.constData());
+        QVERIFY(!QFileInfo::exists(out));
+    }
+
+    void aLongLoopNeedsNoMemoryPerFrame_data()
+    {
+        QTest::addColumn<QString>("command");
+        QTest::addRow("export --loop 65535") << "export";
+        QTest::addRow("stream --dry-run, 3 million frames") << "stream";
+    }
+    void aLongLoopNeedsNoMemoryPerFrame()
+    {
+#ifdef GAITSWARM_SANITIZED
+        QSKIP("AddressSanitizer reserves more address space than the limit this test sets");
+#endif
+        // Both kept every frame of every loop (80 bytes and more each): 65535 loops of this walk asked for hundreds
+        // of megabytes and a bad_alloc ended the program (exit 134). Run here in 300 MB of address space.
+        QFETCH(QString, command);
+        const gs::GaitLoad g = gs::loadGaitJson(m_walk);
+        QVERIFY(g.gait);
+        const QString loops = command == QLatin1String("export") ? QStringLiteral("65535")
+                                                                 : QString::number(3000000 / g.gait->frames.size() + 1);
+        const QString out = m_dir.filePath(QStringLiteral("long.h"));
+        QStringList args{command, QStringLiteral("--gait"), m_walk, QStringLiteral("--loop"), loops};
+        if (command == QLatin1String("export"))
+            args << QStringLiteral("--format") << QStringLiteral("c-header") << QStringLiteral("--protocol")
+                 << QStringLiteral("pwm") << QStringLiteral("--out") << out;
+        else
+            args << QStringLiteral("--protocol") << QStringLiteral("ssc32") << QStringLiteral("--dry-run");
+        QProcess p;
+        p.setStandardOutputFile(QProcess::nullDevice());
+        p.start(QStringLiteral("sh"),
+                QStringList{QStringLiteral("-c"), QStringLiteral("ulimit -v 300000 && exec \"$0\" \"$@\""),
+                            QStringLiteral(GAITSWARM_CLI)} +
+                    args);
+        QVERIFY(p.waitForFinished(60000));
+        const QByteArray err = p.readAllStandardError();
+        QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, err.constData());
+        if (command == QLatin1String("export"))
+            QVERIFY(readAll(out).contains(QByteArray(", 65535 loop(s)")));
+        else
+            QVERIFY2(err.contains(QStringLiteral("dry run: %1 frames")
+                                      .arg(loops.toLongLong() * qsizetype(g.gait->frames.size()))
+                                      .toUtf8()),
+                     err.constData());
+    }
+
     void outOfRangeFrameIsRefusedAndTheOldFileKept()
     {
         // A robot whose knees stop at -58 deg (limits and calibration): the walk's knees pass it mid-walk.

@@ -28,6 +28,25 @@ namespace {
 const QString kDir = QStringLiteral(GAITSWARM_TEST_DATA "/urdf/");
 constexpr double kHalfTurn = 3.14159265358979323846;
 
+/// planar6.urdf (or `source`) with the first `count` occurrences of `from` replaced by `to`, written to `path`.
+bool writePlanar6With(const QString& from, const QString& to, const QString& path, int count,
+                      const QString& source = kDir + "planar6.urdf")
+{
+    QFile in(source);
+    if (!in.open(QIODevice::ReadOnly))
+        return false;
+    QString text = QString::fromUtf8(in.readAll());
+    in.close();
+    for (int k = 0; k < count; ++k) {
+        const qsizetype at = text.indexOf(from);
+        if (at < 0)
+            return false;
+        text.replace(at, from.size(), to);
+    }
+    QFile out(path);
+    return out.open(QIODevice::WriteOnly) && out.write(text.toUtf8()) == text.toUtf8().size();
+}
+
 UrdfImport imported(const QString& file, const UrdfImportOptions& o = {})
 {
     UrdfImport r = importUrdf(kDir + file, o);
@@ -141,6 +160,10 @@ private Q_SLOTS:
     void meshPaths();
     void refusals_data();
     void refusals();
+    void hostileNumbersAreRefused_data();
+    void hostileNumbersAreRefused();
+    void servoLimitsAreMovedIntoTheRobotFileRange();
+    void rangesPastATurnAreNarrowed();
     void mapOverridesTheDetection();
     void legChoice();
     void sideOfNames_data();
@@ -429,6 +452,84 @@ void TestUrdf::refusals()
     const UrdfImport r = importUrdf(kDir + file, o);
     QVERIFY(!r.robot);
     QVERIFY2(r.refusal.contains(message), qPrintable(r.refusal));
+}
+
+void TestUrdf::hostileNumbersAreRefused_data()
+{
+    QTest::addColumn<QString>("from");
+    QTest::addColumn<QString>("to");
+    QTest::addColumn<QString>("message");
+    // urdfdom logs "not a float" and returns the model without that <inertial>: the thigh's mass would vanish.
+    QTest::addRow("mass nan")
+        << R"(<mass value="0.2"/>)"
+        << R"(<mass value="nan"/>)"
+        << "t.urdf: urdfdom could not read all of it: Inertial: mass [nan] is not a float; Could not "
+           "parse inertial element for Link [l_thigh]";
+    QTest::addRow("mass negative") << R"(<mass value="0.2"/>)"
+                                   << R"(<mass value="-0.2"/>)"
+                                   << "t.urdf: link \"l_thigh\": <inertial><mass value> = -0.2: a mass must be a "
+                                      "finite number of kg, 0 or more";
+    QTest::addRow("limit reversed") << R"(lower="-1.5" upper="1.0")"
+                                    << R"(lower="1.0" upper="-1.5")"
+                                    << "t.urdf: joint \"l_hip\": <limit lower=\"1\" upper=\"-1.5\">: lower is "
+                                       "above upper (rad)";
+}
+
+void TestUrdf::hostileNumbersAreRefused()
+{
+    QFETCH(QString, from);
+    QFETCH(QString, to);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("t.urdf");
+    QVERIFY(writePlanar6With(from, to, path, 1));
+    const UrdfImport r = importUrdf(path, {});
+    QVERIFY2(!r.robot, "imported");
+    QVERIFY2(r.refusal.endsWith(message), qPrintable(r.refusal));
+}
+
+void TestUrdf::servoLimitsAreMovedIntoTheRobotFileRange()
+{
+    // Placeholders real exporters write: velocity 100 rad/s (5730 deg/s), a full-size robot's 300 N m; and a
+    // ten-times-too-small effort. The robot file takes [1, 3600] deg/s and [0.01, 100] N m.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("t.urdf");
+    QVERIFY(writePlanar6With(R"(effort="2.5" velocity="5.0")", R"(effort="300" velocity="100")", path, 1));
+    QVERIFY(writePlanar6With(R"(effort="1.5" velocity="6.0")", R"(effort="0.001" velocity="6.0")", path, 1, path));
+    const UrdfImport r = importUrdf(path, {});
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    const ServoCalibration& hip = r.robot->calibration[0];
+    QCOMPARE(hip.maxSpeed, 3600.0 * kHalfTurn / 180.0);
+    QCOMPARE(hip.stallTorque, 100.0);
+    QCOMPARE(r.robot->calibration[2].stallTorque, 0.01);
+    QCOMPARE(r.robot->calibration[3].stallTorque, 2.5);  // the right hip, as written
+    QVERIFY2(r.warnings.contains(R"(joint "l_hip": <limit velocity="100"> is 5729.58 deg/s, outside what a robot file )"
+                                 R"(takes [1, 3600] deg/s: 3600 deg/s used)"),
+             qPrintable(r.warnings.join('\n')));
+    QVERIFY(r.warnings.contains(R"(joint "l_ankle": <limit effort="0.001"> is 0.001 N m, outside what a robot file )"
+                                R"(takes [0.01, 100] N m: 0.01 N m used)"));
+    QCOMPARE(saveRobotFile(*r.robot, dir.filePath("t.json")), QString());
+    QVERIFY(loadRobotFile(dir.filePath("t.json")).robot);
+}
+
+void TestUrdf::rangesPastATurnAreNarrowed()
+{
+    // Exporters write +-7 rad (401 deg) for joints that are free in practice; a robot file takes [-360, 360] deg and a
+    // 360-degree servo a turn. Both hips: the import keeps [-180, 180] deg and says so (it was refused as
+    // "joints.hip.min_deg = -401.070456592").
+    QTemporaryDir dir;
+    const QString path = dir.filePath("t.urdf");
+    QVERIFY(writePlanar6With(R"(lower="-1.5" upper="1.0")", R"(lower="-7" upper="7")", path, 2));
+    const UrdfImport r = importUrdf(path, {});
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QCOMPARE(r.robot->biped.hip.minRad, -kHalfTurn);
+    QCOMPARE(r.robot->biped.hip.maxRad, kHalfTurn);
+    QCOMPARE(r.robot->biped.knee.minRad, -2.2);  // as written: every axis +y, sign -1
+    QVERIFY2(
+        r.warnings.contains("the hip range [-401.07, 401.07] deg is more than a turn: narrowed to [-180, 180] deg"),
+        qPrintable(r.warnings.join('\n')));
+    QCOMPARE(saveRobotFile(*r.robot, dir.filePath("t.json")), QString());
+    QVERIFY(loadRobotFile(dir.filePath("t.json")).robot);
 }
 
 void TestUrdf::mapOverridesTheDetection()

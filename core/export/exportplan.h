@@ -45,9 +45,13 @@ struct ExportPlan {
     long long periodUs() const;  ///< 1e6 / rate, rounded
 };
 
+/// The highest pwm servo id (pin or channel) any board takes; each board's own limit is checked by exportWalk.
+inline constexpr int kMaxPwmPin = 255;
+
 struct ExportPlanBuild {
     std::optional<ExportPlan> plan;
-    QString error;  ///< why nothing can be exported: the servo table's or the dry run's refusal, named
+    QString error;              ///< why nothing can be exported: the servo table's or the dry run's refusal, named
+    bool robotProblem = false;  ///< `error` is the robot's calibration's (the servo table's), not the walk's
 };
 
 /// The plan for `gait` on `robot` (its calibration) over `protocol`, `loops` times. Refused, exactly as `stream`

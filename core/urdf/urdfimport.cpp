@@ -35,6 +35,25 @@ MeshBoxes boundMeshes(const UrdfDescription& d, const QString& dir, const QStrin
     return boxes;
 }
 
+/// `value` (internal units) moved into the robot file's range for `kind`, with a warning naming the URDF joint when
+/// it had to be: a placeholder such as velocity="100" (rad/s) must not make the whole import fail.
+double inFileRange(RobotNumber kind, double value, const QString& joint, const char* attribute, QStringList& warnings)
+{
+    const FieldInfo& f = robotNumber(kind);
+    const double v = std::clamp(value, f.min * f.scale, f.max * f.scale);
+    if (v != value)
+        warnings << QStringLiteral("joint \"%1\": <limit %2=\"%3\"> is %4 %5, outside what a robot file takes [%6, %7] "
+                                   "%5: %8 %5 used")
+                        .arg(joint, QLatin1String(attribute))
+                        .arg(value, 0, 'g', 6)
+                        .arg(value / f.scale, 0, 'g', 6)
+                        .arg(QLatin1String(f.unit))
+                        .arg(f.min)
+                        .arg(f.max)
+                        .arg(v / f.scale, 0, 'g', 6);
+    return v;
+}
+
 std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStringList& warnings)
 {
     std::vector<ServoCalibration> out;
@@ -58,12 +77,31 @@ std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStrin
                             .arg(c.joint, deg(c.offsetRad));
         }
         if (j.velocity > 0.0)
-            c.maxSpeed = std::min(j.velocity, degToRad(10000.0));
+            c.maxSpeed = inFileRange(RobotNumber::MaxSpeed, j.velocity, j.urdfJoint, "velocity", warnings);
         if (j.effort > 0.0)
-            c.stallTorque = std::min(j.effort, 1000.0);
+            c.stallTorque = inFileRange(RobotNumber::StallTorque, j.effort, j.urdfJoint, "effort", warnings);
         out.push_back(c);
     }
     return out;
+}
+
+/// A pitch range more than a turn wide, or with an end past a turn (exporters write +-2 pi and more for joints
+/// that are free in practice), narrowed to [-180, 180] deg: the most a leg joint can use, and what a 360-degree
+/// servo can take. Said in `warnings`; a range that does not meet [-180, 180] is left for the validation to name.
+void narrowToOneTurn(BipedDescription& b, QStringList& warnings)
+{
+    const std::pair<const char*, JointSpec*> joints[] = {{"hip", &b.hip}, {"knee", &b.knee}, {"ankle", &b.ankle}};
+    for (const auto& [name, j] : joints) {
+        const bool tooWide =
+            j->maxRad - j->minRad > 2.0 * kPi || std::abs(j->minRad) > 2.0 * kPi || std::abs(j->maxRad) > 2.0 * kPi;
+        const double lo = std::max(j->minRad, -kPi), hi = std::min(j->maxRad, kPi);
+        if (!tooWide || lo > hi)
+            continue;
+        warnings << QStringLiteral("the %1 range [%2, %3] deg is more than a turn: narrowed to [%4, %5] deg")
+                        .arg(QLatin1String(name), deg(j->minRad), deg(j->maxRad), deg(lo), deg(hi));
+        j->minRad = lo;
+        j->maxRad = hi;
+    }
 }
 
 QString sourceText(const UrdfImport& r, const UrdfImportOptions& o)
@@ -113,6 +151,21 @@ void listFrozen(UrdfImport& r)
                                  side == 0 ? QStringLiteral("left") : QStringLiteral("right"));
 }
 
+/// Empty unless a pitch joint's <limit> has lower above upper (urdfdom takes it as written).
+QString reversedLimit(const UrdfDescription& d, const LegStructure& legs)
+{
+    for (const UrdfLeg& leg : legs.legs)
+        for (const int j : leg.pitch) {
+            const UrdfJoint& u = d.joints[size_t(j)];
+            if (u.lower > u.upper)
+                return QStringLiteral("joint \"%1\": <limit lower=\"%2\" upper=\"%3\">: lower is above upper (rad)")
+                    .arg(u.name)
+                    .arg(u.lower)
+                    .arg(u.upper);
+        }
+    return QString();
+}
+
 }  // namespace
 
 UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const UrdfImportOptions& options)
@@ -124,8 +177,14 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
         return r;
     };
     double mass = 0.0;
-    for (const UrdfLink& l : urdf.links)
+    for (const UrdfLink& l : urdf.links) {
+        if (!std::isfinite(l.mass) || l.mass < 0.0)
+            return refuse(QStringLiteral("link \"%1\": <inertial><mass value> = %2: a mass must be a finite number "
+                                         "of kg, 0 or more")
+                              .arg(l.name)
+                              .arg(l.mass));
         mass += l.mass;
+    }
     if (!(mass > 0.0))
         return refuse(QStringLiteral("no link has a mass (no <inertial><mass> anywhere): GaitSwarm needs the masses"));
     QMap<QString, QString> meshProblems;
@@ -134,6 +193,8 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
     if (!found.legs)
         return refuse(found.refusal);
     r.legs = found.legs;
+    if (const QString e = reversedLimit(urdf, *r.legs); !e.isEmpty())
+        return refuse(e);
     listFrozen(r);
     r.projection = projectSagittal(urdf, boxes, *r.legs, options.leg);
     if (!r.projection.refusal.isEmpty())
@@ -141,6 +202,7 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
     for (auto it = meshProblems.begin(); it != meshProblems.end(); ++it)
         r.warnings << it.value();
     r.warnings << r.projection.warnings;
+    narrowToOneTurn(r.projection.biped, r.warnings);
     RobotDescription robot;
     robot.name = urdf.name;
     robot.type = RobotType::Biped;
