@@ -81,6 +81,44 @@ private Q_SLOTS:
         QCOMPARE(r.history.back().fitness, r.best.fitness);
     }
 
+    void theTunedWalkIsInsideTheBoundsAsked_data()
+    {
+        QTest::addColumn<int>("evaluations");
+        QTest::addRow("a swarm") << 60;
+        QTest::addRow("no swarm: the walk moved into the bounds") << 2;
+    }
+    void theTunedWalkIsInsideTheBoundsAsked()
+    {
+        // A bowl whose minimum is the project's own walk (step 0.04 m, period 0.8 s), and a --vary range that leaves
+        // its step length out: the project's walk is judged for the report, but the tuned walk is the best inside
+        // the range (its edge, 0.05 m), not the project handed back outside it.
+        QFETCH(int, evaluations);
+        const Project pr = defaultProject();
+        const auto atTheProject = [](const RobotDescription&, const GaitParameters& g, const TuneSettings&,
+                                     std::stop_token) {
+            CandidateEvaluation e;
+            e.generated = e.feasible = true;
+            e.fitness = std::pow((g.stepLength - 0.04) / 0.1, 2) + std::pow(g.period - 0.8, 2);
+            e.score = -e.fitness;
+            return e;
+        };
+        TuneSettings s;
+        s.parameters = {{QStringLiteral("gait.step_length"), 0.05, 0.08}, {QStringLiteral("gait.period"), 0.5, 1.0}};
+        s.evaluations = evaluations;
+        s.seed = 5;
+        const TuneOutcome o = tuneWalk(pr.robot, pr.gait, s, {}, atTheProject);
+        QVERIFY2(o.result, qPrintable(o.error));
+        const TuneResult& r = *o.result;
+        QCOMPARE(r.before[0], 0.04);
+        QCOMPARE(r.baseline.fitness, 0.0);  // the project's walk, judged: the best of all, but outside
+        for (size_t d = 0; d < r.after.size(); ++d)
+            QVERIFY2(r.after[d] >= s.parameters[d].lo && r.after[d] <= s.parameters[d].hi,
+                     qPrintable(QStringLiteral("%1 = %2").arg(s.parameters[d].path).arg(r.after[d])));
+        QVERIFY2(std::abs(r.after[0] - 0.05) < 2e-3, qPrintable(QString::number(r.after[0])));
+        QCOMPARE(r.tunedGait.stepLength, r.after[0]);
+        QVERIFY(r.evaluations <= evaluations);
+    }
+
     void sameResultOnOneAndTwoThreads()
     {
         const Project pr = defaultProject();

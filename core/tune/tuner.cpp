@@ -83,6 +83,9 @@ public:
         record();
     }
 
+    /// The position of the best so far, when it was judged outside the swarm (the walk it starts from).
+    void setBest(const Eigen::VectorXd& x) { m_bestX = x; }
+
     /// The best so far into the history and the progress callback.
     void record()
     {
@@ -119,11 +122,12 @@ private:
     Eigen::VectorXd m_lb, m_ub, m_bestX;
 };
 
-PsoSettings swarmSettings(const TuneSettings& s)
+/// `used`: the evaluations spent before the swarm (the baseline, and the walk it starts from when the project's own
+/// is outside the bounds); the swarm's first iteration evaluates every particle.
+PsoSettings swarmSettings(const TuneSettings& s, long long used)
 {
     PsoSettings pso = *psoPreset(s.preset);
-    // The baseline is one of the budget's evaluations; the swarm's first iteration evaluates every particle.
-    const long long budget = s.evaluations - 1;
+    const long long budget = s.evaluations - used;
     pso.particles = int(std::min<long long>(s.particles, budget));
     pso.maxEvaluations = budget;
     pso.maxIterations = int(std::min<long long>(budget / pso.particles + 1, 100000));  // the field's most
@@ -182,19 +186,29 @@ TuneOutcome tuneWalk(const RobotDescription& robot, const GaitParameters& gait, 
     r.evaluations = r.baseline.cancelled ? 0 : 1;
     r.best = r.baseline;
     r.tunedGait = start;
-
+    // The swarm starts from the project's walk, moved into the bounds where a --vary range leaves it out: the tuned
+    // walk is always one inside the bounds asked for, the project's own walk only when it is inside them.
+    Eigen::VectorXd warm(Eigen::Index(s.parameters.size()));
+    bool startInside = true;
+    for (size_t d = 0; d < s.parameters.size(); ++d) {
+        const TuneParameter& p = s.parameters[d];
+        startInside = startInside && r.before[d] >= p.lo && r.before[d] <= p.hi;
+        warm[Eigen::Index(d)] = std::clamp((r.before[d] - p.lo) / (p.hi - p.lo), 0.0, 1.0);
+    }
     TuningProblem problem(robot, start, s, s.parameters, pool, control.stop, control, evaluator, r, clock);
+    if (!startInside && !control.stop.stop_requested()) {
+        r.tunedGait = problem.gaitAt(warm);
+        r.best = evaluator(robot, r.tunedGait, s, control.stop);
+        r.evaluations += r.best.cancelled ? 0 : 1;
+        problem.setBest(warm);
+    }
     problem.record();
-    if (s.evaluations >= 3 && !control.stop.stop_requested()) {  // a swarm needs two particles
-        Swarm swarm(problem, swarmSettings(s));
+    const long long used = startInside ? 1 : 2;
+    if (s.evaluations >= used + 2 && !control.stop.stop_requested()) {  // a swarm needs two particles
+        Swarm swarm(problem, swarmSettings(s, used));
         if (!swarm.error().isEmpty()) {
             out.error = swarm.error();
             return out;
-        }
-        Eigen::VectorXd warm(problem.dimension());
-        for (int d = 0; d < problem.dimension(); ++d) {
-            const TuneParameter& p = s.parameters[size_t(d)];
-            warm[d] = std::clamp((r.before[size_t(d)] - p.lo) / (p.hi - p.lo), 0.0, 1.0);
         }
         PsoControl pc;
         pc.stop = control.stop;
