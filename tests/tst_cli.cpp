@@ -604,6 +604,18 @@ private Q_SLOTS:
         QCOMPARE(r.code, 2);
         QVERIFY2(!r.err.contains("is flagged") && r.err.contains("baud carries"), r.err.constData());
         QVERIFY(pty.read(50).isEmpty());
+        // A dry run says what the stream would do: the same two refusals, no frame printed.
+        const QStringList dry = {QStringLiteral("stream"), QStringLiteral("--dry-run"), QStringLiteral("--protocol"),
+                                 QStringLiteral("ssc32"), QStringLiteral("--gait")};
+        r = cli(dry + QStringList{walk, QStringLiteral("--baud"), QStringLiteral("9600")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("use 38400 baud or faster") && r.out.isEmpty(), r.err.constData());
+        r = cli(dry + QStringList{flagged});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("is flagged") && r.out.isEmpty(), r.err.constData());
+        r = cli(dry + QStringList{walk, QStringLiteral("--baud"), QStringLiteral("38400")});
+        QCOMPARE(r.code, 0);
+        QVERIFY(!r.out.isEmpty());
     }
 
     void portsListsAndExitsZero()

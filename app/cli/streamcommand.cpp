@@ -123,8 +123,8 @@ int runStream(const QStringList& arguments)
                                .arg(k)
                                .arg(track.poses[k].size())
                                .arg(robotLabel)};
-    if (dry)
-        return dumpFrames(s, track, o);
+    // A dry run makes the same refusals as the stream (a flagged gait without --force, a gait the baud rate cannot
+    // carry), so that it says what the stream would do.
     const QualityReport& q = g.gait->quality;
     if (!q.ok() && !p.isSet(QStringLiteral("force")))
         throw BadInput{QStringLiteral("%1 is flagged: %2 of %3 frames not converged, %4 unstable (the COM leaves the "
@@ -140,6 +140,8 @@ int runStream(const QStringList& arguments)
         if (const BandwidthBudget b = LinkSafety::budget(codec, track, o, baud); !b.fits)
             throw BadInput{QStringLiteral("%1: %2").arg(p.value(QStringLiteral("gait")), b.message)};
     }
+    if (dry)
+        return dumpFrames(s, track, o);
     if (!q.ok())
         QTextStream(stderr) << QStringLiteral("--force: streaming a flagged gait (%1 frames not converged, %2 "
                                               "unstable)\n")
