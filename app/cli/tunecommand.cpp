@@ -220,7 +220,7 @@ int runTune(const QStringList& arguments)
         "simulated in physics in K worlds, for the fastest (most efficient, safest) walk that meets every "
         "constraint in its worst world (docs/tuning.md). Writes the tuned project.\n"
         "Exit codes: 0 a walk meeting every constraint was found, 1 none was (or Ctrl-C): the best effort is still "
-        "written, flagged, 2 bad input (nothing written)."));
+        "written and the report names each constraint it fails, 2 bad input (nothing written)."));
     p.addPositionalArgument(QStringLiteral("tune"), QStringLiteral("The command."));
     addProjectOption(p);
     addRobotOptions(p);
