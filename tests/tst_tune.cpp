@@ -4,6 +4,7 @@
 
 #include "gait/gaitgenerator.h"
 #include "io/projectfile.h"
+#include "jobs/tunejobs.h"
 #include "kinematics/modelfactory.h"
 #include "sim/servomodel.h"
 #include "sim/simulator.h"
@@ -12,6 +13,7 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -117,6 +119,22 @@ private Q_SLOTS:
         QVERIFY2(std::abs(r.after[0] - 0.05) < 2e-3, qPrintable(QString::number(r.after[0])));
         QCOMPARE(r.tunedGait.stepLength, r.after[0]);
         QVERIFY(r.evaluations <= evaluations);
+    }
+
+    void theDesignersLaneShowsTheWalkItTuned()
+    {
+        // TuneJobs (the designer's lane) draws each new best walk: the last one drawn is the tuned walk's gait.
+        const Project pr = defaultProject();
+        TuneJobs jobs;
+        QSignalSpy walks(&jobs, &TuneJobs::bestWalk);
+        QSignalSpy done(&jobs, &TuneJobs::finished);
+        jobs.start(Revision{}, pr.robot, pr.gait, smallReal(2));
+        QVERIFY(done.wait(120000));
+        const auto o = done.at(0).at(1).value<TuneOutcome>();
+        QVERIFY2(o.result, qPrintable(o.error));
+        QVERIFY(!walks.isEmpty());
+        QCOMPARE(walks.first().at(1).value<Gait>().parameters, o.result->startGait);  // the walk it starts from
+        QCOMPARE(walks.last().at(1).value<Gait>().parameters, o.result->tunedGait);
     }
 
     void sameResultOnOneAndTwoThreads()

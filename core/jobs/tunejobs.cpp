@@ -9,22 +9,15 @@ JobTicket TuneJobs::start(const Revision& from, RobotDescription robot, GaitPara
         TuneControl control;
         control.stop = stop;
         control.threadPriority = QThread::IdlePriority;  // the window first: a drag stays smooth while it tunes
-        std::vector<double> shown;
-        std::vector<TuneParameter> parameters = settings.parameters;
-        if (parameters.empty())
-            parameters = defaultTuneParameters(settings.objective, robot, tuneBaseGait(gait, settings));
+        std::optional<GaitParameters> shown;
         control.progress = [&](const TuneProgress& p) {
             post(ticket, [this, ticket, p] { Q_EMIT progress(ticket, p); });
-            if (p.bestValues == shown || p.bestValues.size() != parameters.size())
-                return;
-            shown = p.bestValues;
-            GaitParameters best = tuneBaseGait(gait, settings);
-            for (size_t i = 0; i < parameters.size(); ++i)
-                setTuneFieldValue(best, canonicalTunePath(parameters[i].path).value_or(parameters[i].path),
-                                  p.bestValues[i]);
+            if (shown && *shown == p.bestGait)
+                return;  // the same best walk: drawn already
+            shown = p.bestGait;
             GaitControl gc;
             gc.stop = stop;
-            GaitOutcome g = generateGait(robot, best, gc);
+            GaitOutcome g = generateGait(robot, p.bestGait, gc);
             if (g.gait && !g.gait->cancelled)
                 post(ticket, [this, ticket, walk = std::move(*g.gait), p] {
                     Q_EMIT bestWalk(ticket, walk, p.bestScore, p.bestFeasible);

@@ -100,6 +100,7 @@ public:
         p.bestFeasible = b.feasible;
         p.bestFitness = b.fitness;
         p.bestValues = m_bestX.size() == dimension() ? valuesAt(m_bestX) : m_result.before;
+        p.bestGait = m_result.tunedGait;
         p.elapsed = double(m_clock.elapsed()) / 1000.0;
         p.rate = p.elapsed > 0.0 ? double(p.evaluations) / p.elapsed : 0.0;
         p.timeLeft = p.rate > 0.0 ? double(std::max(0LL, p.budget - p.evaluations)) / p.rate : 0.0;

@@ -26,6 +26,7 @@ struct TuneProgress {
     bool bestFeasible = false;
     double bestFitness = 0.0;
     std::vector<double> bestValues;  ///< file units, in TuneResult::parameters' order
+    GaitParameters bestGait;         ///< the best candidate's gait (the run's steps): what a view of it draws
     double rate = 0.0;               ///< candidates per second so far
     double elapsed = 0.0;            ///< s
     double timeLeft = 0.0;           ///< s, estimated: the budget's evaluations at this rate, or the time budget
