@@ -13,6 +13,7 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QScreen>
 #include <QScrollBar>
 #include <QStandardPaths>
 #include <QTabBar>
@@ -129,6 +130,21 @@ private Q_SLOTS:
             if (plots->isPanelVisible(GaitPlots::Panel(p)))
                 QVERIFY2(plots->axisRect(GaitPlots::Panel(p))->rect().height() >= GaitPlots::kMinPanelHeight,
                          qPrintable(QString::number(plots->axisRect(GaitPlots::Panel(p))->rect().height())));
+    }
+
+    void theFirstWindowFitsTheScreen()
+    {
+        // A first start (no saved geometry) opens on the whole of a laptop's screen, never larger: 1280x800 would
+        // hang off a 1366x768 screen and hide the playground's tool bar behind its overflow button.
+        MainWindow w;  // the user's window (settings in the test's own location: none saved)
+        const QSize screen = w.screen()->availableGeometry().size();
+        QVERIFY2(w.width() <= screen.width() && w.height() <= screen.height(),
+                 qPrintable(QStringLiteral("%1x%2 on %3x%4")
+                                .arg(w.width())
+                                .arg(w.height())
+                                .arg(screen.width())
+                                .arg(screen.height())));
+        QCOMPARE(w.size(), QSize(1440, 900).boundedTo(screen));
     }
 
     /// The physics report: a table, the verdict first, wrapped to the dock's width (no horizontal scrollbar).

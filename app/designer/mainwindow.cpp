@@ -23,6 +23,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QScreen>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -58,8 +59,10 @@ MainWindow::MainWindow(bool restoreLayout, QWidget* parent)
     buildStatusBar();
     wireControllers();
 
-    if (!restoreLayout || !restoreGeometry(m_settings->windowGeometry()))
-        resize(1280, 800);
+    if (!restoreLayout)
+        resize(1280, 800);  // screenshots and tests: the same size on every machine
+    else if (!restoreGeometry(m_settings->windowGeometry()))
+        resize(QSize(1440, 900).boundedTo(screen()->availableGeometry().size()));  // a laptop's whole screen
     if (restoreLayout)
         loadLayouts();
     switchLayout(m_model->mode());
