@@ -44,14 +44,6 @@ public:
     const Eigen::VectorXd& upperBounds() const override { return m_ub; }
 
     GaitParameters gaitAt(const Eigen::Ref<const Eigen::VectorXd>& x) const { return tuneGaitAt(m_base, m_params, x); }
-    std::vector<double> valuesAt(const Eigen::Ref<const Eigen::VectorXd>& x) const
-    {
-        const GaitParameters g = gaitAt(x);
-        std::vector<double> v;
-        for (const TuneParameter& p : m_params)
-            v.push_back(tuneFieldValue(g, p.path));
-        return v;
-    }
 
     void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& positions, Eigen::Ref<Eigen::VectorXd> fitness) override
     {
@@ -77,14 +69,10 @@ public:
             if (evals[size_t(i)].fitness < m_result.best.fitness) {
                 m_result.best = std::move(evals[size_t(i)]);
                 m_result.tunedGait = gaits[size_t(i)];
-                m_bestX = positions.col(i);
             }
         }
         record();
     }
-
-    /// The position of the best so far, when it was judged outside the swarm (the walk it starts from).
-    void setBest(const Eigen::VectorXd& x) { m_bestX = x; }
 
     /// The best so far into the history and the progress callback.
     void record()
@@ -99,7 +87,8 @@ public:
         p.bestScore = b.score;
         p.bestFeasible = b.feasible;
         p.bestFitness = b.fitness;
-        p.bestValues = m_bestX.size() == dimension() ? valuesAt(m_bestX) : m_result.before;
+        for (const TuneParameter& param : m_params)
+            p.bestValues.push_back(tuneFieldValue(m_result.tunedGait, param.path));
         p.bestGait = m_result.tunedGait;
         p.elapsed = double(m_clock.elapsed()) / 1000.0;
         p.rate = p.elapsed > 0.0 ? double(p.evaluations) / p.elapsed : 0.0;
@@ -120,7 +109,7 @@ private:
     const CandidateEvaluator& m_evaluator;
     TuneResult& m_result;
     QElapsedTimer& m_clock;
-    Eigen::VectorXd m_lb, m_ub, m_bestX;
+    Eigen::VectorXd m_lb, m_ub;
 };
 
 /// `used`: the evaluations spent before the swarm (the baseline, and the walk it starts from when the project's own
@@ -201,7 +190,6 @@ TuneOutcome tuneWalk(const RobotDescription& robot, const GaitParameters& gait, 
         r.tunedGait = problem.gaitAt(warm);
         r.best = evaluator(robot, r.tunedGait, s, control.stop);
         r.evaluations += r.best.cancelled ? 0 : 1;
-        problem.setBest(warm);
     }
     problem.record();
     const long long used = startInside ? 1 : 2;
