@@ -78,18 +78,13 @@ void KeyframePanel::showSelected()
 void KeyframePanel::apply(int field, double fileValue, quint64 gesture)
 {
     const int i = selected();
-    Project p = m_model->project();
-    if (i < 0 || i >= int(p.gait.keyframes.size()))
+    if (i < 0 || i >= int(m_model->project().gait.keyframes.size()))
         return;
     const ProjectField f = keyframeField(i, field);
-    const double v = fileValue * f.info.scale;
-    f.set(p, v);
-    if (const FieldErrors e = p.gait.validateFor(p.robot); !e.empty()) {
-        m_form->showMessage(formatErrors(e));
+    if (const QString e = m_model->editFieldChecked(f, fileValue * f.info.scale, gesture); !e.isEmpty()) {
+        m_form->showMessage(e);
         showSelected();  // the old values stay
-        return;
     }
-    m_model->editField(f, v, gesture);
 }
 
 void KeyframePanel::removeSelected()

@@ -66,6 +66,16 @@ void ProjectModel::editField(const ProjectField& field, double value, quint64 ge
     m_undo.push(new FieldEdit(this, {{field, before, value}}, gesture));
 }
 
+QString ProjectModel::editFieldChecked(const ProjectField& field, double value, quint64 gesture, const Check& check)
+{
+    Project p = m_project;
+    field.set(p, value);
+    if (const FieldErrors e = check ? check(p) : p.gait.validateFor(p.robot); !e.empty())
+        return formatErrors(e);
+    editField(field, value, gesture);
+    return QString();
+}
+
 void ProjectModel::addKeyframe(const SwingKeyframe& keyframe, quint64 gesture)
 {
     m_undo.push(new KeyframeEdit(this, int(m_project.gait.keyframes.size()), std::nullopt, keyframe, gesture));

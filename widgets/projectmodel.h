@@ -11,6 +11,7 @@
 #include <QObject>
 #include <QUndoStack>
 
+#include <functional>
 #include <optional>
 
 namespace gs {
@@ -37,6 +38,10 @@ public:
     /// An edit of one field by the user (`value` in internal units), pushed as a FieldEdit; edits of the same field
     /// with the same non-zero `gesture` (gesture.h) merge into one undo step. Nothing when the value is the same.
     void editField(const ProjectField& field, double value, quint64 gesture = 0);
+    using Check = std::function<FieldErrors(const Project&)>;
+    /// editField() of a value checked first: `check` (none: the walk's rules for the robot) on the project as it
+    /// would be. Empty when done, else the core's message (the project stays as it was).
+    QString editFieldChecked(const ProjectField& field, double value, quint64 gesture = 0, const Check& check = {});
     /// Swing keyframes: added at the end, set at `index` (a drag: the moves of one gesture merge), or deleted, as one
     /// KeyframeEdit each.
     void addKeyframe(const SwingKeyframe& keyframe, quint64 gesture = 0);

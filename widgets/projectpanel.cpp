@@ -59,15 +59,11 @@ void ProjectPanel::refresh()
 void ProjectPanel::apply(int index, double fileValue, quint64 gesture)
 {
     const ProjectField& f = m_fields[size_t(index)];
-    const double v = fileValue * f.info.scale;
-    Project p = m_model->project();
-    f.set(p, v);
-    if (const FieldErrors e = m_check(p); !e.empty()) {  // the core's own rules: refused, the old value stays
-        m_form->showMessage(formatErrors(e));
+    // The core's own rules: refused, the old value stays.
+    if (const QString e = m_model->editFieldChecked(f, fileValue * f.info.scale, gesture, m_check); !e.isEmpty()) {
+        m_form->showMessage(e);
         m_form->setValue(index, f.fileValue(m_model->project()));
-        return;
     }
-    m_model->editField(f, v, gesture);
 }
 
 namespace {

@@ -56,12 +56,7 @@ QString WalkController::exportGait(const QString& path) const
 QString WalkController::dragComHeight(double height, quint64 gesture)
 {
     static const ProjectField& field = *findProjectField(QStringLiteral("gait.com_height"));
-    Project p = m_model->project();
-    field.set(p, height);
-    if (const FieldErrors e = p.gait.validateFor(p.robot); !e.empty())
-        return formatErrors(e);
-    m_model->editField(field, height, gesture);
-    return QString();
+    return m_model->editFieldChecked(field, height, gesture);
 }
 
 // ---- the walk ----
