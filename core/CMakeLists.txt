@@ -18,6 +18,7 @@ qt_add_library(gaitswarm_core STATIC
     kinematics/robotvalidation.h kinematics/robotvalidation.cpp
     base/units.h base/enumnames.h
     base/fielderror.h base/fielderror.cpp
+    base/plaintext.h base/plaintext.cpp
     base/fieldtable.h base/fieldtable.cpp
     pso/problem.h
     pso/stopreason.h pso/stopreason.cpp
@@ -66,6 +67,7 @@ qt_add_library(gaitswarm_core STATIC
     link/streamworkerwrites.cpp
     link/gaitstreamer.h link/gaitstreamer.cpp
     link/dryrun.h link/dryrun.cpp
+    export/codetext.h export/codetext.cpp
     export/exportoptions.h export/exportoptions.cpp
     export/exportplan.h export/exportplan.cpp
     export/cheader.h export/cheader.cpp

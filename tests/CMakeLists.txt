@@ -124,6 +124,12 @@ gaitswarm_test(tst_exportavr LABELS slow SOURCES export-support/exportsupport.h)
 gaitswarm_test(tst_exportpython LABELS fast SOURCES export-support/exportsupport.h)
 target_compile_definitions(tst_exportpython PRIVATE
                            GAITSWARM_EXPORT_SUPPORT="${CMAKE_CURRENT_SOURCE_DIR}/export-support")
+# Names are data: hostile names through every generated format, held against the plain names' program; then the
+# host compiler, Python and the Maestro interpreter on the same programs.
+gaitswarm_test(tst_names LABELS fast SOURCES support/codeoracle.h)
+gaitswarm_test(tst_exportnames LABELS slow SOURCES support/codeoracle.h export-support/maestrointerpreter.h)
+target_compile_definitions(tst_exportnames PRIVATE GAITSWARM_HOST_CXX="${CMAKE_CXX_COMPILER}"
+                                                   GAITSWARM_EXPORT_SUPPORT="${CMAKE_CURRENT_SOURCE_DIR}/export-support")
 gaitswarm_test(tst_exportcli LABELS cli SOURCES export-support/exportsupport.h support/clirun.h)
 add_dependencies(tst_exportcli gaitswarm-cli)
 target_compile_definitions(tst_exportcli PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gaitswarm-cli>")

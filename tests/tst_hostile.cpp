@@ -12,6 +12,7 @@
 #include <QFile>
 #include <QMap>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -597,11 +598,41 @@ private Q_SLOTS:
             << QStringList{g, QStringLiteral("--project"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
             << QByteArray("{\"format\":\"gaitswarm-project\",\"version\":1,\"robot\":\"default\",\"pso\":{\"topology\":"
                           "\"\\u001b[2J\\r\\u0007\"}}")
-            << "pso.topology = \"\\u001b[2J\\u000d\\u0007\": expected one of";
+            << "pso.topology = \"\\x1b[2J\\r\\x07\": expected one of";
+        QTest::addRow("a robot name with terminal escapes, refused and shown escaped")
+            << QStringList{g, QStringLiteral("--robot"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
+            << renamedRobot("\\u001b[31mred\\u001b]0;title\\u0007")
+            << "@D@/f.json: name = \"\\x1b[31mred\\x1b]0;title\\x07\": a name is printable text";
+        QTest::addRow("a robot name with a line of C")
+            << QStringList{g, QStringLiteral("--robot"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
+            << renamedRobot("kit\\n#error injected") << "name = \"kit\\n#error injected\": a name is printable text";
+        QTest::addRow("a missing file whose name holds escapes")
+            << QStringList{g, QStringLiteral("--robot"), QStringLiteral("@D@/\x1b[2J\r.json"), QStringLiteral("--out"),
+                           out}
+            << QByteArray() << "@D@/\\x1b[2J\\r.json: cannot read";
+        QTest::addRow("a URDF robot name with a line break (XML's &#10;)")
+            << QStringList{QStringLiteral("import-urdf"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"),
+                           QStringLiteral("@D@/o.json")}
+            << urdfRobotNamed("kit&#10;#error x") << "@D@/f.json: <robot name=\"kit\\n#error x\">: a name is printable";
         QTest::addRow("a robot too short for the built-in project's COM height names the robot file")
             << QStringList{g, QStringLiteral("--robot"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
             << QByteArray(m_robot).replace("\"length\": 0.075", "\"length\": 0.04")
             << "the built-in project: gait.com_height = ";
+    }
+    /// The built-in robot file with `jsonName` (JSON text, escapes allowed) as its name.
+    QByteArray renamedRobot(const char* jsonName) const
+    {
+        static const QRegularExpression name(QStringLiteral("\"name\": \"[^\"]*\""));
+        return QString::fromUtf8(m_robot)
+            .replace(name, QStringLiteral("\"name\": \"%1\"").arg(QLatin1String(jsonName)))
+            .toUtf8();
+    }
+    static QByteArray urdfRobotNamed(const char* xmlName)
+    {
+        QByteArray u = readFile(QStringLiteral(GAITSWARM_TEST_DATA "/urdf/planar6.urdf"));
+        const qsizetype at = u.indexOf("<robot name=\"");
+        const qsizetype end = u.indexOf('"', at + 13);
+        return u.replace(at + 13, end - at - 13, xmlName);
     }
     void messagesSayWhatIsWrong()
     {

@@ -1,5 +1,7 @@
 #include "base/fielderror.h"
 
+#include "base/plaintext.h"
+
 #include <QLocale>
 #include <QStringList>
 
@@ -41,16 +43,8 @@ QString formatConverted(double v)
 
 QString formatText(const QString& s)
 {
-    QString shown;
-    const QString cut = s.size() <= 80 ? s : s.left(60);
-    for (const QChar c : cut) {
-        if (c == u'"' || c == u'\\')
-            shown += u'\\' + QString(c);
-        else if (c.category() == QChar::Other_Control || c.category() == QChar::Other_Format)
-            shown += QStringLiteral("\\u%1").arg(int(c.unicode()), 4, 16, QChar(u'0'));
-        else
-            shown += c;
-    }
+    QString shown = escapeUnprintable(s.size() <= 80 ? QStringView(s) : QStringView(s).left(60));
+    shown.replace(u'"', QStringLiteral("\\\""));
     if (s.size() <= 80)
         return u'"' + shown + u'"';
     return QStringLiteral("\"%1…\" (%2 characters)").arg(shown).arg(s.size());

@@ -280,8 +280,7 @@ QByteArray fill(QByteArray text, const std::initializer_list<std::pair<const cha
 QByteArray arduinoSketchText(const ExportPlan& p, ExportBoard board, PwmDriver driver, QString* error)
 {
     QByteArray out;
-    for (const QString& l : exportProvenance(p, QStringLiteral("arduino")))
-        out += "// " + l.toUtf8() + '\n';
+    out += exportProvenance(p, "arduino", "// ", cLineComment);
     out += "// Run it first with the robot held off the ground (docs/export.md, safety).\n\n#include <Arduino.h>\n";
     QByteArray code;
     switch (p.protocol) {

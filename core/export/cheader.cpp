@@ -49,28 +49,31 @@ void appendRow(QByteArray& out, const char* type, const char* name, const std::v
 
 }  // namespace
 
-QStringList exportProvenance(const ExportPlan& p, const QString& format)
+QByteArray exportProvenance(const ExportPlan& p, const char* format, const char* prefix,
+                            QByteArray (*escape)(const QString&))
 {
-    QStringList l;
-    l << QStringLiteral("%1 for the robot \"%2\": written by GaitSwarm (gaitswarm-cli export --format %3)")
-             .arg(p.gaitName.isEmpty() ? QStringLiteral("A walk") : p.gaitName, p.robotName, format);
+    QByteArray out;
+    const auto line = [&](const QString& text) { out += prefix + text.toUtf8() + '\n'; };
+    out += prefix + (p.gaitName.isEmpty() ? QByteArray("A walk") : escape(p.gaitName)) + " for the robot \"" +
+           escape(p.robotName) + "\": written by GaitSwarm (gaitswarm-cli export --format " + format + ")\n";
     if (!p.gaitChecksum.isEmpty())
-        l << QStringLiteral("gait SHA-256: %1").arg(p.gaitChecksum);
-    l << QStringLiteral("protocol %1: %2; the values are `gaitswarm-cli stream --dry-run --protocol %3`'s")
+        line(QStringLiteral("gait SHA-256: %1").arg(p.gaitChecksum));
+    line(QStringLiteral("protocol %1: %2; the values are `gaitswarm-cli stream --dry-run --protocol %3`'s")
              .arg(enumName(p.protocol, kExportProtocolNames), unitSentence(p.protocol),
-                  protocolName(linkProtocolOf(p.protocol)));
-    l << QStringLiteral("%1 frames at %2 Hz (period %3 us), %4 loop(s); ramp in %5 frames, ramp out %6 frames")
+                  protocolName(linkProtocolOf(p.protocol))));
+    line(QStringLiteral("%1 frames at %2 Hz (period %3 us), %4 loop(s); ramp in %5 frames, ramp out %6 frames")
              .arg(p.frames.rows())
              .arg(p.rateHz)
              .arg(p.periodUs())
              .arg(p.loops)
              .arg(p.rampIn.rows())
-             .arg(p.rampOut.rows());
+             .arg(p.rampOut.rows()));
     if (p.slowed > 0)
-        l << QStringLiteral("%1 frames slowed to the servos' max speed, as the link slows them").arg(p.slowed);
+        line(QStringLiteral("%1 frames slowed to the servos' max speed, as the link slows them").arg(p.slowed));
     for (int i = 0; i < p.servoCount(); ++i)
-        l << QStringLiteral("servo %1: %2, id/channel %3").arg(i).arg(p.jointNames[i]).arg(p.servoIds[size_t(i)]);
-    return l;
+        out += prefix + QByteArray("servo ") + QByteArray::number(i) + ": " + escape(p.jointNames[i]) +
+               ", id/channel " + QByteArray::number(p.servoIds[size_t(i)]) + '\n';
+    return out;
 }
 
 long long cHeaderDataBytes(const ExportPlan& p)
@@ -82,8 +85,7 @@ QByteArray cHeaderText(const ExportPlan& p, bool standalone)
 {
     QByteArray out;
     if (standalone) {
-        for (const QString& l : exportProvenance(p, QStringLiteral("c-header")))
-            out += "// " + l.toUtf8() + '\n';
+        out += exportProvenance(p, "c-header", "// ", cLineComment);
         out += "#pragma once\n\n";
     }
     out += "#include <stdint.h>\n"
@@ -103,7 +105,7 @@ QByteArray cHeaderText(const ExportPlan& p, bool standalone)
     out += "#define GS_RAMP_OUT_FRAMES " + QByteArray::number(p.rampOut.rows()) + "\n\n";
     out += "// Per servo: ";
     for (int i = 0; i < p.servoCount(); ++i)
-        out += (i ? ", " : "") + p.jointNames[i].toUtf8();
+        out += (i ? ", " : "") + cLineComment(p.jointNames[i]);
     out += '\n';
     appendRow(out, "uint8_t", "gs_servo_ids", p.servoIds);
     appendRow(out, "uint16_t", "gs_home", p.home.values);

@@ -123,8 +123,7 @@ MaestroScript maestroScript(const ExportPlan& p, int every)
     MaestroScript s;
     s.bytes = w.bytes();
     s.keptFrames = int(kept.size());
-    for (const QString& l : exportProvenance(p, QStringLiteral("maestro-script")))
-        s.text += "# " + l.toUtf8() + '\n';
+    s.text += exportProvenance(p, "maestro-script", "# ", maestroComment);
     s.text += "# compiled size: " + QByteArray::number(s.bytes) +
               " bytes of script memory (counted as Pololu's Maestro user's guide, 6.c, counts)\n";
     if (every > 1)

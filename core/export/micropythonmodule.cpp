@@ -2,6 +2,7 @@
 
 #include "base/enumnames.h"
 #include "export/cheader.h"
+#include "export/codetext.h"
 
 namespace gs {
 
@@ -89,9 +90,8 @@ long long microPythonTableBytes(const ExportPlan& p)
 
 QByteArray microPythonText(const ExportPlan& p, ExportBoard board)
 {
-    QByteArray out;
-    for (const QString& l : exportProvenance(p, QStringLiteral("micropython")))
-        out += "# " + l.toUtf8() + '\n';
+    QByteArray out = kPythonEncodingLine;
+    out += exportProvenance(p, "micropython", "# ", pythonComment);
     out += "# For MicroPython on the " + enumName(board, kExportBoardNames).toUtf8() +
            ": mpremote cp walk.py :walk.py, then `import walk; walk.play()`.\n"
            "# Run it first with the robot held (docs/export.md). Values: pulse widths in microseconds.\n\n"
@@ -103,7 +103,7 @@ QByteArray microPythonText(const ExportPlan& p, ExportBoard board)
            "ESTOP_PIN = None\n";
     out += "JOINTS = (";
     for (const QString& j : p.jointNames)
-        out += '"' + j.toUtf8() + "\", ";
+        out += pythonString(j) + ", ";
     out += ")\n";
     appendTuple(out, "PINS", p.servoIds);
     appendTuple(out, "HOME", p.home.values);

@@ -1,5 +1,7 @@
 #include "io/fileio.h"
 
+#include "base/plaintext.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -18,11 +20,11 @@ namespace {
 
 QString cannotRead(const QString& path, const QString& why)
 {
-    return QStringLiteral("%1: cannot read: %2").arg(path, why);
+    return QStringLiteral("%1: cannot read: %2").arg(escapeUnprintable(path), why);
 }
 QString cannotWrite(const QString& path, const QString& why)
 {
-    return QStringLiteral("%1: cannot write: %2").arg(path, why);
+    return QStringLiteral("%1: cannot write: %2").arg(escapeUnprintable(path), why);
 }
 QString errnoText(int e) { return QString::fromLocal8Bit(std::strerror(e)); }
 

@@ -1,6 +1,7 @@
 #include "io/jsonreader.h"
 
 #include "base/fielderror.h"
+#include "base/plaintext.h"
 
 #include <QJsonDocument>
 #include <QJsonParseError>
@@ -50,7 +51,7 @@ void JsonReader::fail(const QString& path, const QString& valueText, const QStri
 {
     if (m_error.isEmpty())
         m_error = QStringLiteral("%1: %2 = %3: %4")
-                      .arg(m_file, m_base.isEmpty() ? path : join(m_base, path), valueText, reason);
+                      .arg(escapeUnprintable(m_file), m_base.isEmpty() ? path : join(m_base, path), valueText, reason);
 }
 
 void JsonReader::header(const QJsonObject& root, const char* format, int version)
@@ -118,6 +119,25 @@ QString JsonReader::string(const QJsonObject& o, const char* key, const QString&
     if (!v.isString())
         fail(join(path, QString::fromLatin1(key)), v, QStringLiteral("must be a string"));
     return v.toString();
+}
+
+QString JsonReader::name(const QJsonObject& o, const char* key, const QString& path)
+{
+    const QString s = string(o, key, path);
+    if (const QString why = nameProblem(s); ok() && !why.isEmpty())
+        fail(join(path, QString::fromLatin1(key)), QJsonValue(s), why);
+    return s;
+}
+
+QString JsonReader::text(const QJsonObject& o, const char* key, const QString& path)
+{
+    const QString s = string(o, key, path);
+    QString rest = s;
+    rest.remove(u'\n').remove(u'\t');
+    if (const qsizetype at = firstUnprintable(rest); ok() && at >= 0)
+        fail(join(path, QString::fromLatin1(key)), QJsonValue(s),
+             QStringLiteral("free text may hold line breaks and tabs, no other control character"));
+    return s;
 }
 
 double JsonReader::numberAt(const QJsonValue& v, const QString& path)

@@ -44,6 +44,11 @@ public:
     QJsonObject object(const QJsonObject& o, const char* key, const QString& path);
     QJsonArray array(const QJsonObject& o, const char* key, const QString& path);
     QString string(const QJsonObject& o, const char* key, const QString& path);
+    /// A string that names something (a robot, a joint, a project): printable text, at most kMaxNameLength
+    /// characters (base/plaintext.h), else refused.
+    QString name(const QJsonObject& o, const char* key, const QString& path);
+    /// Free text (a robot's `source`): line breaks and tabs allowed, no other control character.
+    QString text(const QJsonObject& o, const char* key, const QString& path);
     /// A finite number; NaN after an error.
     double number(const QJsonObject& o, const char* key, const QString& path);
     std::optional<double> optionalNumber(const QJsonObject& o, const char* key, const QString& path);

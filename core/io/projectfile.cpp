@@ -166,7 +166,7 @@ ProjectLoad parseProject(const QByteArray& json, const QString& fileLabel)
         return {std::nullopt, r.error(), {}};
     Project p;
     if (root->contains(QLatin1String("name"))) {
-        p.name = r.string(*root, "name", QString());
+        p.name = r.name(*root, "name", QString());
         if (!r.ok())
             return {std::nullopt, r.error(), {}};
     }

@@ -25,7 +25,7 @@ JointSpec readJoint(J& r, const QJsonObject& o, const QString& path, const QStri
     else
         r.onlyKeys(o, path, {"min_deg", "max_deg"});  // the name is given by the place (biped, calibration)
     JointSpec j;
-    j.name = fixedName.isEmpty() ? r.string(o, "name", path) : fixedName;
+    j.name = fixedName.isEmpty() ? r.name(o, "name", path) : fixedName;
     j.minRad = degToRad(r.number(o, "min_deg", path));
     j.maxRad = degToRad(r.number(o, "max_deg", path));
     return j;
@@ -72,7 +72,7 @@ std::vector<PointMass> readPointMasses(J& r, const QJsonObject& root)
     std::vector<PointMass> out;
     forEachObject(r, root, "point_masses", [&](const QJsonObject& o, const QString& path) {
         r.onlyKeys(o, path, {"name", "at", "mass"});
-        out.push_back({r.string(o, "name", path), r.string(o, "at", path), r.number(o, "mass", path)});
+        out.push_back({r.name(o, "name", path), r.name(o, "at", path), r.number(o, "mass", path)});
     });
     return out;
 }
@@ -97,7 +97,7 @@ std::vector<ServoCalibration> readCalibration(J& r, const QJsonObject& root, Ser
                    {"joint", "servo_id", "offset_deg", "direction", "min_deg", "max_deg", "servo", "pulse_0_us",
                     "pulse_180_us", "max_speed_deg_s", "stall_torque_nm"});
         ServoCalibration c;
-        c.joint = r.string(o, "joint", path);
+        c.joint = r.name(o, "joint", path);
         c.servoId = r.integer(o, "servo_id", path);
         c.offsetRad = degToRad(r.number(o, "offset_deg", path));
         c.direction = r.integer(o, "direction", path);
@@ -191,10 +191,10 @@ RobotLoad parseRobot(const QJsonObject& root, const QString& fileLabel, const QS
     RobotLoad out;
     r.header(root, "gaitswarm-robot", kRobotFormatVersion);
     RobotDescription robot;
-    robot.name = r.string(root, "name", QString());
+    robot.name = r.name(root, "name", QString());
     const QString type = r.string(root, "type", QString());
     if (r.ok() && root.contains(QLatin1String("source")))
-        robot.source = r.string(root, "source", QString());
+        robot.source = r.text(root, "source", QString());
     const ServoFamily family = readFamily(r, root, QString(), ServoFamily::Pwm);
     if (r.ok()) {
         if (type == QLatin1String("chain")) {

@@ -1,5 +1,7 @@
 #include "urdf/urdfreader.h"
 
+#include "base/fielderror.h"
+#include "base/plaintext.h"
 #include "io/fileio.h"
 
 #include <console_bridge/console.h>
@@ -160,6 +162,23 @@ QString xmlProblem(const QByteArray& text)
         .arg(xml.errorString());
 }
 
+/// Names are data (docs/urdf-import.md): a robot, link or joint name that is not printable text is refused, the
+/// element named and the name shown escaped.
+QString unprintableName(const UrdfDescription& d)
+{
+    const auto refusal = [](const char* element, const QString& name) -> QString {
+        const QString why = nameProblem(name);
+        return why.isEmpty() ? QString()
+                             : QStringLiteral("<%1 name=%2>: %3").arg(QLatin1String(element), formatText(name), why);
+    };
+    QString bad = refusal("robot", d.name);
+    for (size_t i = 0; bad.isEmpty() && i < d.links.size(); ++i)
+        bad = refusal("link", d.links[i].name);
+    for (size_t i = 0; bad.isEmpty() && i < d.joints.size(); ++i)
+        bad = refusal("joint", d.joints[i].name);
+    return bad;
+}
+
 /// urdfdom logs through one global handler: one parse at a time.
 std::mutex parseMutex;
 
@@ -201,7 +220,10 @@ UrdfRead parseUrdf(const QByteArray& text, const QString& fileLabel)
     if (!handler.errors.isEmpty())
         return {std::nullopt, QStringLiteral("%1: urdfdom could not read all of it: %2")
                                   .arg(fileLabel, handler.errors.join(QStringLiteral("; ")))};
-    return {toDescription(*model, fileLabel), QString()};
+    UrdfDescription d = toDescription(*model, fileLabel);
+    if (const QString bad = unprintableName(d); !bad.isEmpty())
+        return {std::nullopt, QStringLiteral("%1: %2").arg(fileLabel, bad)};
+    return {std::move(d), QString()};
 }
 
 UrdfRead readUrdfFile(const QString& path)

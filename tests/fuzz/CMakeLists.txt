@@ -8,14 +8,15 @@ set(_seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 math(EXPR _sim_runs "${GAITSWARM_FUZZ_RUNS} / 10")
 foreach(_spec "robot;8192;robot;${GAITSWARM_FUZZ_RUNS}" "project;8192;project;${GAITSWARM_FUZZ_RUNS}"
               "gait;65536;gait;${GAITSWARM_FUZZ_RUNS}" "status;512;status;${GAITSWARM_FUZZ_RUNS}"
-              "simulate;8192;robot;${_sim_runs}" "urdf;16384;urdf;${GAITSWARM_FUZZ_RUNS}")
+              "simulate;8192;robot;${_sim_runs}" "urdf;16384;urdf;${GAITSWARM_FUZZ_RUNS}"
+              "names;4096;names;${GAITSWARM_FUZZ_RUNS}")
   list(GET _spec 0 _name)
   list(GET _spec 1 _maxlen)
   list(GET _spec 2 _dict)
   list(GET _spec 3 _runs)
   add_executable(fuzz_${_name} fuzz_${_name}.cpp fuzzsupport.h)
   target_link_libraries(fuzz_${_name} PRIVATE gaitswarm_core gaitswarm_warnings)
-  target_include_directories(fuzz_${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(fuzz_${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_options(fuzz_${_name} PRIVATE -fsanitize=fuzzer)
   # New inputs go to a corpus in the build tree; the committed seeds are only read.
   set(_work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${_name})
