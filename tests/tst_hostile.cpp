@@ -606,6 +606,9 @@ private Q_SLOTS:
         QTest::addRow("a robot name with a line of C")
             << QStringList{g, QStringLiteral("--robot"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
             << renamedRobot("kit\\n#error injected") << "name = \"kit\\n#error injected\": a name is printable text";
+        QTest::addRow("an unknown option with escapes (the parser's own message)")
+            << QStringList{g, QStringLiteral("--\x1b]0;title\x07x")} << QByteArray()
+            << "Unknown option '\\x1b]0;title\\x07x'";
         QTest::addRow("a missing file whose name holds escapes")
             << QStringList{g, QStringLiteral("--robot"), QStringLiteral("@D@/\x1b[2J\r.json"), QStringLiteral("--out"),
                            out}

@@ -2,6 +2,7 @@
 
 #include "cli/linkoptions.h"
 #include "link/servotable.h"
+#include "terminal/terminal.h"
 
 #include <QEventLoop>
 #include <QJsonArray>
@@ -34,7 +35,7 @@ int runCapture(const QStringList& arguments)
     const RobotDescription robot = robotFrom(p);
     const LinkSettings s = linkSettingsFrom(
         p, protocols, robot, p.isSet(QStringLiteral("robot")) ? p.value(QStringLiteral("robot")) : robot.name);
-    QTextStream err(stderr);
+    QTextStream err(terminal(stderr));
     GaitStreamer link;
     if (const QString e = connectAndWait(link, s); !e.isEmpty()) {
         err << "gaitswarm-cli: " << e << '\n';
@@ -61,7 +62,7 @@ int runCapture(const QStringList& arguments)
     }
     const QStringList names = ServoTable::build(robot, s.protocol).table->jointNames();
     constexpr double kDeg = std::numbers::pi / 180.0;
-    QTextStream out(stdout);
+    QTextStream out(terminal(stdout));
     if (p.isSet(QStringLiteral("json"))) {
         QJsonArray joints, angles;
         for (int j = 0; j < pose->size(); ++j) {

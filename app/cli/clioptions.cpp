@@ -5,6 +5,7 @@
 #include "ik/ikfields.h"
 #include "pso/psofields.h"
 #include "pso/psopresets.h"
+#include "terminal/terminal.h"
 
 #include <QTextStream>
 
@@ -49,7 +50,7 @@ bool parseArguments(QCommandLineParser& p, const QStringList& arguments)
     if (!p.parse(arguments))
         throw BadInput{p.errorText()};
     if (p.isSet(help)) {
-        QTextStream(stdout) << p.helpText();
+        QTextStream(terminal(stdout)) << p.helpText();
         return false;
     }
     return true;

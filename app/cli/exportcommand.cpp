@@ -5,6 +5,7 @@
 #include "export/exporter.h"
 #include "io/fileio.h"
 #include "io/gaitfile.h"
+#include "terminal/terminal.h"
 
 #include <QCryptographicHash>
 #include <QFileInfo>
@@ -131,7 +132,7 @@ int runExport(const QStringList& arguments)
     }
     if (const QString e = writeFileAtomically(out, x.text); !e.isEmpty())
         throw BadInput{e};
-    QTextStream err(stderr);
+    QTextStream err(terminal(stderr));
     for (const QString& n : x.notes)
         err << n << '\n';
     err << "written " << out << " (" << x.text.size() << " bytes)\n";

@@ -7,6 +7,7 @@
 #include "kinematics/robotvalidation.h"
 #include "pso/psofields.h"
 #include "sim/simverdict.h"
+#include "terminal/terminal.h"
 
 #include <QTextStream>
 
@@ -82,7 +83,7 @@ int runFields(const QStringList& arguments)
     rejectExtraArguments(p);
     const bool md = p.isSet(QStringLiteral("markdown"));
     const Project project = defaultProject();
-    QTextStream o(stdout);
+    QTextStream o(terminal(stdout));
     QList<Row> gait, pso, robot, verdict;
     addRows(gait, gaitFields(), project.gait);
     addRows(pso, psoFields(), project.gait.ik.pso);

@@ -13,6 +13,7 @@
 #include "io/projectfile.h"
 #include "io/robotfile.h"
 #include "kinematics/modelfactory.h"
+#include "terminal/terminal.h"
 
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -157,10 +158,11 @@ int runGait(const QStringList& arguments)
     checkWorkBound(pr);
     Generated generated = generateInterruptible(pr);
     if (!generated.gait) {
-        QTextStream(stderr) << QStringLiteral("gaitswarm-cli: interrupted (Ctrl-C) after %1 of %2 frames: nothing "
-                                              "written, every file as it was\n")
-                                   .arg(generated.framesDone)
-                                   .arg(generated.framesTotal);
+        QTextStream(terminal(stderr)) << QStringLiteral(
+                                             "gaitswarm-cli: interrupted (Ctrl-C) after %1 of %2 frames: nothing "
+                                             "written, every file as it was\n")
+                                             .arg(generated.framesDone)
+                                             .arg(generated.framesTotal);
         return ExitNotConverged;
     }
     const Gait& g = *generated.gait;
@@ -171,7 +173,7 @@ int runGait(const QStringList& arguments)
                          QJsonDocument(projectToJson(pr)).toJson(QJsonDocument::Indented)});
     if (const QString e = writeFilesAtomically(files); !e.isEmpty())
         throw BadInput{e};
-    QTextStream o(stdout);
+    QTextStream o(terminal(stdout));
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject j = qualityToJson(g.quality);
         j.insert(QStringLiteral("file"), out);
@@ -199,7 +201,7 @@ int runDemo(const QStringList& arguments)
         return ExitConverged;
     rejectExtraArguments(p);
     const Gait g = generate(projectFrom(p));
-    QTextStream o(stdout);
+    QTextStream o(terminal(stdout));
     o << "GaitSwarm demo: IK-PSO walk of " << g.robot.name << "\n";
     o << QStringLiteral("%1 %2 %3 %4 %5 %6  %7\n")
              .arg("t (s)", 6)

@@ -3,6 +3,7 @@
 #include "cli/clioptions.h"
 #include "io/fileio.h"
 #include "io/robotfile.h"
+#include "terminal/terminal.h"
 #include "urdf/urdfimportreport.h"
 
 #include <QJsonDocument>
@@ -84,7 +85,7 @@ int runImportUrdf(const QStringList& arguments)
     options.packagePaths = p.values(QStringLiteral("package-path"));
     options.leg = parseLeg(p);
     const UrdfImport r = importUrdf(urdf, options);
-    QTextStream stdOut(stdout);
+    QTextStream stdOut(terminal(stdout));
     const bool json = p.isSet(QStringLiteral("json"));
     const auto printJson = [&] { stdOut << QJsonDocument(importReportJson(r)).toJson(QJsonDocument::Compact) << '\n'; };
     if (!r.robot) {

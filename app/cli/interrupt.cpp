@@ -1,5 +1,7 @@
 #include "cli/interrupt.h"
 
+#include "terminal/terminal.h"
+
 #include <QTextStream>
 
 #include <atomic>
@@ -54,7 +56,7 @@ void Interrupt::progress(const QString& line)
     if (now - m_shownAt < m_interval)
         return;
     m_shownAt = now;
-    QTextStream err(stderr);
+    QTextStream err(terminal(stderr));
     err << line << " (" << m_hint << ")\n";
     err.flush();
 }

@@ -11,6 +11,7 @@
 #include "cli/solvecommand.h"
 #include "cli/streamcommand.h"
 #include "cli/tunecommand.h"
+#include "terminal/terminal.h"
 
 #include <QCoreApplication>
 #include <QTextStream>
@@ -22,7 +23,7 @@ int main(int argc, char* argv[])
     QCoreApplication::setApplicationVersion(QStringLiteral(GAITSWARM_VERSION));
     const QStringList args = QCoreApplication::arguments();
     const QString command = args.size() > 1 ? args.at(1) : QString();
-    QTextStream err(stderr);
+    QTextStream err(gs::terminal(stderr));
     const QString usage = QStringLiteral(
         "Usage: gaitswarm-cli COMMAND [options]\n\n"
         "Commands:\n"
@@ -64,11 +65,11 @@ int main(int argc, char* argv[])
             return gs::cli::runImportUrdf(args);
         if (command.startsWith(QLatin1String("--help")) || command == QLatin1String("-h") ||
             command == QLatin1String("help")) {
-            QTextStream(stdout) << usage;
+            QTextStream(gs::terminal(stdout)) << usage;
             return 0;
         }
         if (command == QLatin1String("--version")) {
-            QTextStream(stdout) << "gaitswarm-cli " << QCoreApplication::applicationVersion() << '\n';
+            QTextStream(gs::terminal(stdout)) << "gaitswarm-cli " << QCoreApplication::applicationVersion() << '\n';
             return 0;
         }
         err << (command.isEmpty() ? QStringLiteral("gaitswarm-cli: no command given\n\n")

@@ -1,6 +1,7 @@
 #include "cli/portscommand.h"
 
 #include "cli/clioptions.h"
+#include "terminal/terminal.h"
 
 #include <QSerialPortInfo>
 #include <QTextStream>
@@ -17,7 +18,7 @@ int runPorts(const QStringList& arguments)
     if (!parseArguments(p, arguments))
         return ExitConverged;
     rejectExtraArguments(p);
-    QTextStream out(stdout);
+    QTextStream out(terminal(stdout));
     const QList<QSerialPortInfo> ports = QSerialPortInfo::availablePorts();
     for (const QSerialPortInfo& i : ports) {
         QStringList what;
@@ -35,7 +36,8 @@ int runPorts(const QStringList& arguments)
             << (what.isEmpty() ? QString() : QStringLiteral("  ") + what.join(QStringLiteral(", "))) << '\n';
     }
     if (ports.isEmpty())
-        QTextStream(stderr) << "no serial ports listed (pseudo-terminals never are: give their path to --port)\n";
+        QTextStream(terminal(stderr))
+            << "no serial ports listed (pseudo-terminals never are: give their path to --port)\n";
     return ExitConverged;
 }
 

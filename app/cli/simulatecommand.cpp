@@ -8,6 +8,7 @@
 #include "sim/simreporttext.h"
 #include "sim/simrobot.h"
 #include "sim/simverdict.h"
+#include "terminal/terminal.h"
 
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -89,7 +90,7 @@ int runSimulate(const QStringList& arguments)
     if (p.isSet(QStringLiteral("out")))
         if (const QString e = saveSim(res, out); !e.isEmpty())
             throw BadInput{e};
-    QTextStream o2(stdout);
+    QTextStream o2(terminal(stdout));
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject j = simReportToJson(res.report);
         j.insert(QStringLiteral("gait_file"), gaitPath);

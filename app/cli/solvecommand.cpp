@@ -6,6 +6,7 @@
 #include "ik/ikreport.h"
 #include "ik/iksolver.h"
 #include "kinematics/modelfactory.h"
+#include "terminal/terminal.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -20,7 +21,7 @@ namespace {
 
 QTextStream& out()
 {
-    static QTextStream s(stdout);
+    static QTextStream s(terminal(stdout));
     return s;
 }
 

@@ -5,6 +5,7 @@
 #include "link/dryrun.h"
 #include "link/linksafety.h"
 #include "link/servotable.h"
+#include "terminal/terminal.h"
 
 #include <QCoreApplication>
 #include <QEventLoop>
@@ -33,8 +34,8 @@ const QStringList kProtocols = {QStringLiteral("ssc32"), QStringLiteral("dxl1"),
 int dumpFrames(const LinkSettings& s, const LinkTrack& track, const PlayOptions& o)
 {
     const ServoTableBuild b = ServoTable::build(s.robot, s.protocol);
-    QTextStream out(stdout);
-    QTextStream err(stderr);
+    QTextStream out(terminal(stdout));
+    QTextStream err(terminal(stderr));
     long long k = 0;
     // Printed as made: a --loop of a million keeps nothing per frame.
     const DryRun d = dryRun(*b.table, track, o, s.maestroMultipleTargets, [&](const DryRunFrame& f) {
@@ -143,12 +144,13 @@ int runStream(const QStringList& arguments)
     if (dry)
         return dumpFrames(s, track, o);
     if (!q.ok())
-        QTextStream(stderr) << QStringLiteral("--force: streaming a flagged gait (%1 frames not converged, %2 "
-                                              "unstable)\n")
-                                   .arg(q.framesNotConverged)
-                                   .arg(q.framesUnstable);
+        QTextStream(terminal(stderr)) << QStringLiteral(
+                                             "--force: streaming a flagged gait (%1 frames not converged, %2 "
+                                             "unstable)\n")
+                                             .arg(q.framesNotConverged)
+                                             .arg(q.framesUnstable);
 
-    QTextStream err(stderr);
+    QTextStream err(terminal(stderr));
     GaitStreamer link;
     QObject::connect(&link, &GaitStreamer::logLine, &link, [&err](const QString& l) {
         err << l << '\n';

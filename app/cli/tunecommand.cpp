@@ -6,6 +6,7 @@
 #include "io/fileio.h"
 #include "io/gaitfile.h"
 #include "pso/psopresets.h"
+#include "terminal/terminal.h"
 #include "tune/tunereport.h"
 
 #include <QFileInfo>
@@ -182,7 +183,7 @@ public:
     void finish()
     {
         if (m_shown)
-            QTextStream(stderr) << '\n';
+            QTextStream(terminal(stderr)) << '\n';
         m_shown = false;
     }
     void show(const TuneProgress& p, const QString& unit)
@@ -198,9 +199,9 @@ public:
             m_interrupt.progress(line);
             return;
         }
-        QTextStream err(stderr);
-        err << '\r' << line << " (Ctrl-C stops, writing the best so far)\x1b[K";
-        err.flush();
+        terminal(stderr)->writeControl("\r");
+        QTextStream(terminal(stderr)) << line << " (Ctrl-C stops, writing the best so far)";
+        terminal(stderr)->writeControl("\x1b[K");  // erase the rest of the last line
         m_shown = true;
     }
 
@@ -257,7 +258,7 @@ int runTune(const QStringList& arguments)
     TuneOutcome o = tuneWalk(pr.robot, pr.gait, settings, control);
     line.finish();
     if (interrupt.interrupted())
-        QTextStream(stderr) << "gaitswarm-cli: interrupted (Ctrl-C): writing the best walk so far\n";
+        QTextStream(terminal(stderr)) << "gaitswarm-cli: interrupted (Ctrl-C): writing the best walk so far\n";
     if (!o.result)
         throw BadInput{o.error};
     const TuneResult& r = *o.result;
@@ -277,7 +278,7 @@ int runTune(const QStringList& arguments)
     }
     if (const QString e = writeFilesAtomically(files); !e.isEmpty())
         throw BadInput{e};
-    QTextStream o2(stdout);
+    QTextStream o2(terminal(stdout));
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject j = tuneReportToJson(r);
         j.insert(QStringLiteral("file"), out);

@@ -6,6 +6,7 @@
 #include "designeroptions.h"
 #include "mainwindow.h"
 #include "screenshotter.h"
+#include "terminal/terminal.h"
 
 #include <QApplication>
 #include <QTextStream>
@@ -25,7 +26,7 @@ bool hasArgument(int argc, char* argv[], const char* name)
 
 int fail(const QString& message)
 {
-    QTextStream(stderr) << "gaitswarm: " << message << '\n';
+    QTextStream(gs::terminal(stderr)) << "gaitswarm: " << message << '\n';
     return 2;
 }
 
@@ -57,7 +58,7 @@ int main(int argc, char* argv[])
     if (!line.options) {
         if (!line.error.isEmpty())
             return fail(line.error);
-        QTextStream(stdout) << line.output;
+        QTextStream(gs::terminal(stdout)) << line.output;
         return line.exitCode;
     }
     const gs::DesignerOptions& o = *line.options;

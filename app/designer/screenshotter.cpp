@@ -2,6 +2,7 @@
 
 #include "mainwindow.h"
 #include "pngfile.h"
+#include "terminal/terminal.h"
 
 #include <QCoreApplication>
 #include <QDockWidget>
@@ -114,8 +115,8 @@ void Screenshotter::render()
     const QImage image = (m_options.viewOnly ? m_window->view()->grab() : m_window->grab()).toImage();
     if (const QString e = savePngFile(image, m_options.screenshot); !e.isEmpty())  // the system's reason, old kept
         return fail(e);
-    QTextStream(stdout) << "written     " << m_options.screenshot << " (" << image.width() << "x" << image.height()
-                        << ")\n";
+    QTextStream(gs::terminal(stdout)) << "written     " << m_options.screenshot << " (" << image.width() << "x"
+                                      << image.height() << ")\n";
     m_stage = Stage::Done;
     Q_EMIT finished(0);
 }
@@ -123,7 +124,7 @@ void Screenshotter::render()
 void Screenshotter::fail(const QString& why)
 {
     enter(Stage::Done);
-    QTextStream(stderr) << "gaitswarm: " << why << '\n';
+    QTextStream(gs::terminal(stderr)) << "gaitswarm: " << why << '\n';
     Q_EMIT finished(2);
 }
 

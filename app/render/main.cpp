@@ -4,6 +4,7 @@
 #include "io/gaitfile.h"
 #include "io/projectfile.h"
 #include "pngfile.h"
+#include "terminal/terminal.h"
 
 #include <QCommandLineParser>
 #include <QGuiApplication>
@@ -15,7 +16,7 @@ int main(int argc, char* argv[])
         qputenv("QT_QPA_PLATFORM", "offscreen");  // draws into an image: no display needed
     QGuiApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("gaitswarm-render"));
-    QTextStream err(stderr);
+    QTextStream err(gs::terminal(stderr));
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
         "Draw a walk to a PNG: stick figures along the ground, the COM path, and below, the COM, its reference and "
@@ -36,7 +37,7 @@ int main(int argc, char* argv[])
         return 2;
     }
     if (p.isSet(help)) {
-        QTextStream(stdout) << p.helpText();
+        QTextStream(gs::terminal(stdout)) << p.helpText();
         return 0;
     }
     const auto fail = [&](const QString& m) {
@@ -84,6 +85,6 @@ int main(int argc, char* argv[])
     // the old file as it was.
     if (const QString e = gs::savePngFile(img, out); !e.isEmpty())
         return fail(e);
-    QTextStream(stdout) << "written     " << out << '\n';
+    QTextStream(gs::terminal(stdout)) << "written     " << out << '\n';
     return 0;
 }
