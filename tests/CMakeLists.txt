@@ -61,6 +61,12 @@ target_compile_definitions(tst_urdfcli PRIVATE GAITSWARM_CLI="$<TARGET_FILE:gait
 add_test(NAME core_has_no_gui
          COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_no_gui.cmake)
 set_tests_properties(core_has_no_gui PROPERTIES LABELS fast)
+# The layers of core/CMakeLists.txt's folder table, held on the includes (the linker holds the calls).
+string(REPLACE ";" "|" _layers "${GAITSWARM_CORE_FOLDERS}")
+add_test(NAME core_layers
+         COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DLAYERS=${_layers}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layers.cmake)
+set_tests_properties(core_layers PROPERTIES LABELS fast)
 
 # The renderer links the widgets library (Qt Gui), so its suite does too.
 gaitswarm_test(tst_render LABELS cli gui LIBS gaitswarm_widgets)
