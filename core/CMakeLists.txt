@@ -37,7 +37,7 @@ gaitswarm_core_folder(base SOURCES
 gaitswarm_core_folder(kinematics USES base SOURCES
     kinematics/batchworkspace.h
     kinematics/kinematicmodel.h kinematics/kinematicmodel.cpp
-    kinematics/robotdescription.h
+    kinematics/robotdescription.h kinematics/jointtable.h
     kinematics/chainmodel.h kinematics/chainmodel.cpp
     kinematics/bipedmodel.h kinematics/bipedmodel.cpp
     kinematics/side.h

@@ -1,12 +1,16 @@
 // Robot files: the documented forms parse, real files round-trip, every bad value is rejected with the file,
 // the JSON path, the value and the reason.
 
+#include "io/gaitfile.h"
 #include "io/robotfile.h"
 #include "kinematics/bipedmodel.h"
 #include "kinematics/chainmodel.h"
+#include "kinematics/jointtable.h"
 #include "kinematics/modelfactory.h"
 #include "kinematics/robotvalidation.h"
 #include "link/servomap.h"
+#include "link/servotable.h"
+#include "sim/servomodel.h"
 
 #include <QDir>
 #include <QFile>
@@ -37,6 +41,43 @@ QByteArray armWith(const QString& from, const QString& to)
 class TestRobotFile : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    // One joint table (kinematics/jointtable.h): the model, the servo table, the simulator's servos and the gait
+    // file's columns all take the robot's joints in the same order.
+    void everyPartTakesTheJointsInOneOrder()
+    {
+        const RobotDescription biped = defaultRobot();
+        const QStringList names = jointNames(biped);
+        QCOMPARE(names, (QStringList{QStringLiteral("left_hip"), QStringLiteral("left_knee"),
+                                     QStringLiteral("left_ankle"), QStringLiteral("right_hip"),
+                                     QStringLiteral("right_knee"), QStringLiteral("right_ankle")}));
+        const auto model = makeModel(biped);
+        QCOMPARE(qsizetype(model->joints().size()), names.size());
+        for (qsizetype j = 0; j < names.size(); ++j) {
+            QCOMPARE(model->joints()[size_t(j)].name, names[j]);
+            QCOMPARE(bipedJointIndex(names[j]), int(j));
+        }
+        const ServoTableBuild table = ServoTable::build(biped, LinkProtocol::Dxl1);
+        QVERIFY2(table.table, qPrintable(table.error));
+        QCOMPARE(table.table->jointNames(), names);
+        const std::vector<ServoSpec> servos = servoSpecs(biped, ServoSettings{});
+        QCOMPARE(qsizetype(servos.size()), names.size());
+        for (qsizetype j = 0; j < names.size(); ++j)
+            QCOMPARE(servos[size_t(j)].joint, names[j]);
+        QStringList columns;
+        for (const QString& c : gaitCsvColumns())
+            if (c.endsWith(QLatin1String("_deg")) && c != QLatin1String("torso_pitch_deg"))
+                columns << c.chopped(4);
+        QCOMPARE(columns.mid(0, names.size()), names);
+        QCOMPARE(bipedJointIndex(QStringLiteral("left_elbow")), -1);
+
+        RobotDescription chain;
+        chain.type = RobotType::Chain;
+        chain.chain.links = {{0.1, 0.1, 0.05, {QStringLiteral("shoulder"), -1.0, 1.0}},
+                             {0.1, 0.1, 0.05, {QStringLiteral("elbow"), -1.0, 1.0}}};
+        QCOMPARE(jointNames(chain), (QStringList{QStringLiteral("shoulder"), QStringLiteral("elbow")}));
+        QCOMPARE(makeModel(chain)->joints()[1].name, QStringLiteral("elbow"));
+    }
+
     void readsTheDocumentedChain()
     {
         const RobotLoad l = loadRobotFile(kArm);

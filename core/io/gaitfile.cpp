@@ -7,6 +7,7 @@
 #include "io/projectfile.h"
 #include "io/robotfile.h"
 #include "kinematics/bipedmodel.h"
+#include "kinematics/jointtable.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -19,7 +20,6 @@
 namespace gs {
 
 namespace {
-const char* const kJoints[] = {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"};
 
 QString num(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
 QJsonArray pair(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
@@ -37,7 +37,7 @@ QStringList gaitCsvColumns()
 {
     QStringList c{QStringLiteral("time_s"), QStringLiteral("phase"), QStringLiteral("step"), QStringLiteral("stance"),
                   QStringLiteral("stance_foot_x_m")};
-    for (const char* j : kJoints)
+    for (const char* j : kBipedJointNames)
         c << QStringLiteral("%1_deg").arg(QLatin1String(j));
     c << QStringLiteral("com_ref_x_m") << QStringLiteral("com_ref_y_m") << QStringLiteral("com_x_m")
       << QStringLiteral("com_y_m") << QStringLiteral("swing_ref_x_m") << QStringLiteral("swing_ref_y_m")
@@ -69,9 +69,9 @@ QByteArray gaitToCsv(const Gait& gait)
 QJsonObject qualityToJson(const QualityReport& q)
 {
     QJsonObject limits;  // only the joints that explain something
-    for (size_t j = 0; j < q.limitHits.size() && j < std::size(kJoints); ++j)
+    for (size_t j = 0; j < q.limitHits.size() && j < std::size(kBipedJointNames); ++j)
         if (q.limitHits[j] > 0)
-            limits.insert(QLatin1String(kJoints[j]), q.limitHits[j]);
+            limits.insert(QLatin1String(kBipedJointNames[j]), q.limitHits[j]);
     return {{QStringLiteral("ok"), q.ok()},
             {QStringLiteral("not_converged_at_limit"), limits},
             {QStringLiteral("frames"), q.frames},
@@ -120,7 +120,7 @@ QJsonObject gaitToJson(const Gait& gait)
                                   {QStringLiteral("evaluations"), double(f.evaluations)}});
     }
     QJsonArray joints;
-    for (const char* j : kJoints)
+    for (const char* j : kBipedJointNames)
         joints.append(QLatin1String(j));
     return {{QStringLiteral("format"), QStringLiteral("gaitswarm-gait")},
             {QStringLiteral("version"), kGaitFormatVersion},
@@ -302,19 +302,19 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
     rep.maxRerootJump = r.number(q, "max_reroot_jump_m", qp);
     rep.evaluations = r.integer64(q, "evaluations", qp);
     rep.timeMs = r.number(q, "time_ms", qp);
-    rep.limitHits.assign(std::size(kJoints), 0);
+    rep.limitHits.assign(std::size(kBipedJointNames), 0);
     if (r.ok() && !q.value(QLatin1String("not_converged_at_limit")).isObject())
         r.fail(QStringLiteral("quality.not_converged_at_limit"), q.value(QLatin1String("not_converged_at_limit")),
                QStringLiteral("must be an object of joint names to frame counts"));
     const QJsonObject limits = q.value(QLatin1String("not_converged_at_limit")).toObject();
     for (auto it = limits.begin(); r.ok() && it != limits.end(); ++it) {
-        const auto j = std::find_if(std::begin(kJoints), std::end(kJoints),
+        const auto j = std::find_if(std::begin(kBipedJointNames), std::end(kBipedJointNames),
                                     [&](const char* n) { return it.key() == QLatin1String(n); });
-        if (j == std::end(kJoints))
+        if (j == std::end(kBipedJointNames))
             r.fail(QStringLiteral("quality.not_converged_at_limit.") + it.key(), it.value(),
                    QStringLiteral("no joint of that name"));
         else
-            rep.limitHits[size_t(j - std::begin(kJoints))] = int(r.nonNegative(
+            rep.limitHits[size_t(j - std::begin(kBipedJointNames))] = int(r.nonNegative(
                 r.integer(limits, it.key().toLatin1().constData(), QStringLiteral("quality.not_converged_at_limit")),
                 QStringLiteral("quality.not_converged_at_limit.") + it.key()));
     }

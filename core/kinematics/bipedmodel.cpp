@@ -1,6 +1,7 @@
 #include "kinematics/bipedmodel.h"
 
 #include "base/units.h"
+#include "kinematics/jointtable.h"
 
 #include <cmath>
 
@@ -35,12 +36,9 @@ BipedModel::BipedModel(BipedDescription description, Side stance, Eigen::Vector2
     , m_stance(stance)
     , m_stanceFoot(stanceFoot)
 {
-    for (const char* side : {"left", "right"}) {
-        const QString s = QString::fromLatin1(side);
-        m_joints.push_back({s + QStringLiteral("_hip"), m_desc.hip.minRad, m_desc.hip.maxRad});
-        m_joints.push_back({s + QStringLiteral("_knee"), m_desc.knee.minRad, m_desc.knee.maxRad});
-        m_joints.push_back({s + QStringLiteral("_ankle"), m_desc.ankle.minRad, m_desc.ankle.maxRad});
-    }
+    const JointSpec* role[3] = {&m_desc.hip, &m_desc.knee, &m_desc.ankle};  // kBipedJointNames' order, per leg
+    for (int j = 0; j < kBipedJointCount; ++j)
+        m_joints.push_back({QLatin1String(kBipedJointNames[size_t(j)]), role[j % 3]->minRad, role[j % 3]->maxRad});
     m_pointNames << QStringLiteral("hip") << QStringLiteral("torso_top");
     for (const char* side : {"stance", "swing", "left", "right"})
         for (const char* part : {"knee", "ankle", "foot", "toe", "heel"})

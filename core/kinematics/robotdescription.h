@@ -58,7 +58,7 @@ struct FootSpec {
 };
 
 /// A planar biped in the sagittal plane: torso on the hip, two identical legs of hip, knee and ankle.
-/// Joint order everywhere: left_hip, left_knee, left_ankle, right_hip, right_knee, right_ankle.
+/// Joint order everywhere: kinematics/jointtable.h (kBipedJointNames).
 struct BipedDescription {
     Segment torso;  ///< from the hip up
     Segment thigh;  ///< hip to knee

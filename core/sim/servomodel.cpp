@@ -1,4 +1,5 @@
 #include "sim/servomodel.h"
+#include "kinematics/jointtable.h"
 
 namespace gs {
 
@@ -14,12 +15,10 @@ QString servoSourceName(ServoSource s)
 
 std::vector<ServoSpec> servoSpecs(const RobotDescription& robot, const ServoSettings& settings)
 {
-    static const char* const names[] = {"left_hip",  "left_knee",  "left_ankle",
-                                        "right_hip", "right_knee", "right_ankle"};
     std::vector<ServoSpec> out;
-    for (size_t j = 0; j < 6; ++j) {
+    for (size_t j = 0; j < kBipedJointNames.size(); ++j) {
         ServoSpec s;
-        s.joint = QLatin1String(names[j]);
+        s.joint = QLatin1String(kBipedJointNames[j]);
         s.maxSpeed = settings.maxSpeed;
         s.stallTorque = settings.stallTorque;
         for (const ServoCalibration& c : robot.calibration)

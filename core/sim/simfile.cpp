@@ -2,6 +2,7 @@
 
 #include "io/fileio.h"
 #include "io/robotfile.h"
+#include "kinematics/jointtable.h"
 #include "sim/simverdict.h"
 
 #include <QFileInfo>
@@ -16,7 +17,6 @@ namespace gs {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
-const char* const kJoints[] = {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"};
 const char* const kLegPoints[] = {"knee", "ankle", "foot", "toe", "heel"};
 // Rows of SimFrame::pose.points (BipedModel's order): left_* from 12, right_* from 17.
 constexpr int kHipRow = 0, kTopRow = 1, kLeftRow = 12, kRightRow = 17;
@@ -45,7 +45,7 @@ QStringList simCsvColumns()
                   QStringLiteral("left_planned_down"),
                   QStringLiteral("right_planned_down")};
     for (const char* suffix : {"_deg", "_target_deg", "_torque_nm"})
-        for (const char* j : kJoints)
+        for (const char* j : kBipedJointNames)
             c << QLatin1String(j) + QLatin1String(suffix);
     c << QStringLiteral("com_x_m") << QStringLiteral("com_y_m") << QStringLiteral("plan_com_x_m")
       << QStringLiteral("plan_com_y_m") << QStringLiteral("zmp_x_m") << QStringLiteral("plan_zmp_x_m")
@@ -96,9 +96,9 @@ QByteArray simToCsv(const SimResult& result)
 QJsonObject simSettingsToJson(const SimSettings& s)
 {
     QJsonArray overrides;
-    for (size_t j = 0; j < 6; ++j)
+    for (size_t j = 0; j < kBipedJointNames.size(); ++j)
         if (s.servo.maxSpeedOverride[j] || s.servo.stallTorqueOverride[j]) {
-            QJsonObject o{{QStringLiteral("joint"), QLatin1String(kJoints[j])}};
+            QJsonObject o{{QStringLiteral("joint"), QLatin1String(kBipedJointNames[j])}};
             if (const auto& v = s.servo.maxSpeedOverride[j])
                 o.insert(QStringLiteral("max_speed_deg_s"), deg(*v));
             if (const auto& v = s.servo.stallTorqueOverride[j])
@@ -246,7 +246,7 @@ QJsonObject simToJson(const SimResult& result)
         });
     }
     QJsonArray joints;
-    for (const char* j : kJoints)
+    for (const char* j : kBipedJointNames)
         joints.append(QLatin1String(j));
     return {{QStringLiteral("format"), QStringLiteral("gaitswarm-sim")},
             {QStringLiteral("version"), kSimFormatVersion},

@@ -1,5 +1,6 @@
 #include "sim/simsettings.h"
 
+#include "kinematics/jointtable.h"
 #include "sim/simverdict.h"
 
 #include <QLocale>
@@ -18,7 +19,6 @@ QString range(const QString& field, double v, double lo, double hi, const char* 
         .arg(field, num(v), num(lo), num(hi), *unit ? QStringLiteral(" ") + QLatin1String(unit) : QString());
 }
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-const char* const kJoints[] = {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"};
 }  // namespace
 
 QString SimSettings::validate() const
@@ -41,8 +41,8 @@ QString SimSettings::validate() const
             return c;
     if (const FieldErrors e = validateFields(simVerdictFields(), verdict, QStringLiteral("sim.verdict")); !e.empty())
         return QStringLiteral("%1 = %2: %3").arg(e.front().path, e.front().value, e.front().reason);
-    for (size_t j = 0; j < 6; ++j) {
-        const QString joint = QLatin1String(kJoints[j]);
+    for (size_t j = 0; j < kBipedJointNames.size(); ++j) {
+        const QString joint = QLatin1String(kBipedJointNames[j]);
         if (const auto& v = servo.maxSpeedOverride[j])
             if (QString e =
                     range(QStringLiteral("servo.%1.max_speed_deg_s").arg(joint), *v / kDeg, 1.0, 100000.0, "deg/s");

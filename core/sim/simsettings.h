@@ -2,6 +2,8 @@
 // How a walk is simulated (docs/simulation.md): the engine's step and iterations, the world's length scale, the
 // ground, the servo model and what counts as a fall. SI units and radians.
 
+#include "kinematics/jointtable.h"
+
 #include <QString>
 
 #include <array>
@@ -23,8 +25,8 @@ struct ServoSettings {
     /// positions, as the robot link drives a real one, which lags a moving target by about speed / gain.
     bool velocityFeedforward = false;
     /// Joint order left_hip .. right_ankle. Set values win over the robot file's calibration and the defaults above.
-    std::array<std::optional<double>, 6> maxSpeedOverride;     ///< rad/s
-    std::array<std::optional<double>, 6> stallTorqueOverride;  ///< N m
+    std::array<std::optional<double>, kBipedJointCount> maxSpeedOverride;     ///< rad/s, in kBipedJointNames order
+    std::array<std::optional<double>, kBipedJointCount> stallTorqueOverride;  ///< N m
 };
 
 /// The limits of the verdict's checks (SimReport::checks, docs/simulation.md), each the `sim.verdict` field of the

@@ -1,5 +1,6 @@
 #include "tune/tuneevaluation.h"
 
+#include "kinematics/jointtable.h"
 #include "kinematics/modelfactory.h"
 #include "sim/servomodel.h"
 #include "sim/simulator.h"
@@ -14,7 +15,6 @@ namespace gs {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-const char* const kJointNames[] = {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"};
 
 /// The robot of a world: every mass times `scale`.
 RobotDescription scaledRobot(RobotDescription r, double scale)
@@ -220,7 +220,7 @@ CandidateEvaluation evaluateCandidate(const RobotDescription& robot, const GaitP
         constraint("walked", worstCompleted, 1.0, 0.1, "", false,
                    fallWorld.isEmpty() ? QString() : fallWorld + QStringLiteral(" fell")),
         constraint("stall_torque", worstStall, l.stallShare, 0.2, "", true, stallWorld),
-        constraint("servo_speed", speedShare, l.speedShare, 0.1, "", true, QLatin1String(kJointNames[speedJoint])),
+        constraint("servo_speed", speedShare, l.speedShare, 0.1, "", true, QLatin1String(kBipedJointNames[speedJoint])),
         constraint("ik_converged", g.quality.framesNotConverged, 0.0, 10.0, "frames", true),
         constraint("zmp_margin", g.quality.minZmpMargin, l.zmpMargin, 0.005, "m", false),
         constraint("slip", worstSlip, l.slip, 0.002, "m", true, slipWorld),

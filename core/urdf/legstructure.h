@@ -1,6 +1,8 @@
 #pragma once
 // Which URDF joints are GaitSwarm's six, found by structure (core/urdf/legdetection.h): the plain result.
 
+#include "kinematics/jointtable.h"
+
 #include <Eigen/Core>
 #include <QMap>
 #include <QString>
@@ -10,10 +12,6 @@
 #include <vector>
 
 namespace gs {
-
-/// GaitSwarm's joints in robot order: left_hip, left_knee, left_ankle, right_hip, right_knee, right_ankle.
-inline constexpr std::array<const char*, 6> kBipedJointNames = {"left_hip",  "left_knee",  "left_ankle",
-                                                                "right_hip", "right_knee", "right_ankle"};
 
 struct UrdfLeg {
     int foot = -1;               ///< the lowest link of the leg at the zero pose (link index)
