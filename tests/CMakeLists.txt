@@ -47,6 +47,7 @@ gaitswarm_test(tst_simverdict LABELS fast SOURCES support/simwalks.h)
 gaitswarm_test(tst_simrobust LABELS slow)
 # The URDF import; the suite composes the URDF's own forward kinematics from urdfdom's model, so it links urdfdom.
 gaitswarm_test(tst_urdf LABELS fast LIBS PkgConfig::URDFDOM)
+gaitswarm_test(tst_urdfhonest LABELS fast)
 gaitswarm_test(tst_protocols LABELS fast)
 gaitswarm_test(tst_streamer LABELS slow SOURCES support/pty.h support/fakeservo.h support/linktest.h support/streambench.h LIBS util)
 gaitswarm_test(tst_streamer_safety LABELS slow SOURCES support/pty.h support/fakeservo.h support/linktest.h support/streambench.h LIBS util)

@@ -54,6 +54,21 @@ double inFileRange(RobotNumber kind, double value, const QString& joint, const c
     return v;
 }
 
+/// The defaults a pitch joint takes when its <limit effort velocity> is 0 (urdfdom reads a missing attribute as 0).
+void sayDefaults(const ImportedJoint& j, const ServoCalibration& c, QStringList& warnings)
+{
+    QStringList taken;
+    if (!(j.effort > 0.0))
+        taken << QStringLiteral("stall_torque_nm %1 for effort=\"%2\"").arg(c.stallTorque).arg(j.effort);
+    if (!(j.velocity > 0.0))
+        taken << QStringLiteral("max_speed_deg_s %1 for velocity=\"%2\"").arg(radToDeg(c.maxSpeed)).arg(j.velocity);
+    if (!taken.isEmpty())
+        warnings << QStringLiteral("joint \"%1\": <limit> gives no effort or velocity (0, or not written): the robot "
+                                   "file's defaults taken: %2; set the servo's own in the robot file, the simulation "
+                                   "and the stream use them")
+                        .arg(j.urdfJoint, taken.join(QStringLiteral(", ")));
+}
+
 std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStringList& warnings)
 {
     std::vector<ServoCalibration> out;
@@ -80,6 +95,7 @@ std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStrin
             c.maxSpeed = inFileRange(RobotNumber::MaxSpeed, j.velocity, j.urdfJoint, "velocity", warnings);
         if (j.effort > 0.0)
             c.stallTorque = inFileRange(RobotNumber::StallTorque, j.effort, j.urdfJoint, "effort", warnings);
+        sayDefaults(j, c, warnings);
         out.push_back(c);
     }
     return out;

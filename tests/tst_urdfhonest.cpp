@@ -1,0 +1,90 @@
+// The URDF import hides nothing (issue 29): every default taken, every mass averaged across sides, every joint it
+// cannot honour and every mesh it looked for is said, naming the element. Each robot here is a test URDF of
+// tests/data/urdf/ with one edit, written to a temporary folder.
+
+#include "urdf/urdfimport.h"
+#include "urdf/urdfimportreport.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace gs;
+
+namespace {
+
+const QString kDir = QStringLiteral(GAITSWARM_TEST_DATA "/urdf/");
+
+struct Edit {
+    QString from, to;
+    int occurrence = 1;  ///< which occurrence of `from` (1 the first); 0 every one
+};
+
+/// tests/data/urdf/`source` with `edits` applied, written to `dir`/`name`; empty when an edit does not apply.
+QString edited(const QTemporaryDir& dir, const QString& source, const std::vector<Edit>& edits,
+               const QString& name = QStringLiteral("t.urdf"))
+{
+    QFile in(kDir + source);
+    if (!in.open(QIODevice::ReadOnly))
+        return QString();
+    QString text = QString::fromUtf8(in.readAll());
+    for (const Edit& e : edits) {
+        if (e.occurrence == 0) {
+            if (!text.contains(e.from))
+                return QString();
+            text.replace(e.from, e.to);
+            continue;
+        }
+        qsizetype at = -1;
+        for (int k = 0; k < e.occurrence; ++k)
+            if ((at = text.indexOf(e.from, at + 1)) < 0)
+                return QString();
+        text.replace(at, e.from.size(), e.to);
+    }
+    const QString path = dir.filePath(name);
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly) || out.write(text.toUtf8()) != text.toUtf8().size())
+        return QString();
+    return path;
+}
+
+QString warningWith(const UrdfImport& r, const QString& part)
+{
+    const QStringList found = r.warnings.filter(part);
+    return found.size() == 1 ? found.front() : QString();
+}
+
+}  // namespace
+
+class TestUrdfHonest : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void limitDefaultsAreSaidPerJoint();
+};
+
+void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
+{
+    // urdfdom reads effort="0" velocity="0" (or none) as not given: the knee got 1.5 N m and 300 deg/s silently.
+    QTemporaryDir dir;
+    const QString path =
+        edited(dir, "planar6.urdf",
+               {{"upper=\"2.2\" effort=\"2.5\" velocity=\"5.0\"", "upper=\"2.2\" effort=\"0\" velocity=\"0\""},
+                {"effort=\"1.5\" velocity=\"6.0\"", "effort=\"1.5\" velocity=\"0\"", 2}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QCOMPARE(r.robot->calibration[1].stallTorque, 1.5);
+    const QString knee = warningWith(r, "joint \"l_knee\": <limit> gives no effort or velocity");
+    QVERIFY2(knee.contains("stall_torque_nm 1.5 for effort=\"0\", max_speed_deg_s 300 for velocity=\"0\""),
+             qPrintable(r.warnings.join('\n')));
+    const QString ankle = warningWith(r, "joint \"r_ankle\": <limit> gives no effort or velocity");
+    QVERIFY(ankle.contains("max_speed_deg_s 300 for velocity=\"0\"") && !ankle.contains("stall_torque_nm"));
+    QCOMPARE(r.warnings.filter("gives no effort or velocity").size(), 2);
+    QVERIFY(importReportText(r).contains("Warning: joint \"l_knee\": <limit> gives no effort or velocity"));
+}
+
+QTEST_GUILESS_MAIN(TestUrdfHonest)
+#include "tst_urdfhonest.moc"
