@@ -63,6 +63,8 @@ class TestUrdfHonest : public QObject {
     Q_OBJECT
 private Q_SLOTS:
     void limitDefaultsAreSaidPerJoint();
+    void oneSidedMassIsSaid();
+    void sidesDifferingByAFewPercentAreNamed();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -84,6 +86,40 @@ void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
     QVERIFY(ankle.contains("max_speed_deg_s 300 for velocity=\"0\"") && !ankle.contains("stall_torque_nm"));
     QCOMPARE(r.warnings.filter("gives no effort or velocity").size(), 2);
     QVERIFY(importReportText(r).contains("Warning: joint \"l_knee\": <limit> gives no effort or velocity"));
+}
+
+void TestUrdfHonest::oneSidedMassIsSaid()
+{
+    // The right foot without <inertial>: averaged with the left into 0.05 kg a foot, silently.
+    QTemporaryDir dir;
+    const QString inertial =
+        "<inertial><origin xyz=\"0.01 0 -0.02\"/><mass value=\"0.1\"/><inertia ixx=\"1e-5\" ixy=\"0\" "
+        "ixz=\"0\" iyy=\"1e-5\" iyz=\"0\" izz=\"1e-5\"/></inertial>";
+    const QString path = edited(dir, "planar6.urdf", {{inertial, QString(), 2}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QCOMPARE(r.robot->biped.foot.mass, 0.05);
+    QCOMPARE(warningWith(r, "foot masses differ"),
+             QStringLiteral("the left and right foot masses differ: left 0.1 kg (\"l_foot\"), right 0 kg (no link "
+                            "with mass; mass 0 or no <inertial>: \"r_foot\"): both legs take their mean 0.05 kg; give "
+                            "every link its <inertial> if one is missing"));
+}
+
+void TestUrdfHonest::sidesDifferingByAFewPercentAreNamed()
+{
+    QTemporaryDir dir;
+    const QString five = edited(dir, "planar6.urdf", {{"<mass value=\"0.2\"/>", "<mass value=\"0.21\"/>", 2}}, "a");
+    const QString one = edited(dir, "planar6.urdf", {{"<mass value=\"0.2\"/>", "<mass value=\"0.202\"/>", 2}}, "b");
+    QVERIFY(!five.isEmpty() && !one.isEmpty());
+    const UrdfImport r = importUrdf(five);
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QVERIFY2(warningWith(r, "thigh masses differ")
+                 .startsWith("the left and right thigh masses differ: left 0.2 kg (\"l_thigh\"), right 0.21 kg "
+                             "(\"r_thigh\"): both legs take their mean 0.205 kg"),
+             qPrintable(r.warnings.join('\n')));
+    const UrdfImport close = importUrdf(one);  // 1 %: within the tolerance
+    QVERIFY2(close.robot && close.warnings.isEmpty(), qPrintable(close.warnings.join('\n')));
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

@@ -12,6 +12,8 @@ namespace {
 
 constexpr double kMm = 1e-3;
 constexpr double kPi = std::numbers::pi;
+/// How far the left and right masses of a segment may differ, as a share of the larger, before the mean is said.
+constexpr double kSideMassTolerance = 0.03;
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
@@ -116,6 +118,8 @@ LegGeometry measureLeg(const Frame& f, int side, SagittalProjection& out)
 struct Lump {
     double mass = 0.0;
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    QStringList links;     ///< the links with mass, quoted
+    QStringList massless;  ///< the links of mass 0 (or no <inertial>), quoted
     Eigen::Vector3d com() const { return mass > 0.0 ? Eigen::Vector3d(moment / mass) : Eigen::Vector3d::Zero(); }
 };
 
@@ -129,6 +133,32 @@ Segment mergedSegment(double length, const Lump& l, const Lump& r, double offset
     return s;
 }
 
+/// Both legs' segments take the mean mass: said when the sides differ by more than kSideMassTolerance, naming the
+/// links of both (and those without mass), so a foot without <inertial> on one side is not averaged silently.
+void compareSides(const Lump (&lumps)[2][4], SagittalProjection& out)
+{
+    static const char* segments[] = {"thigh", "shank", "foot"};
+    const auto links = [](const Lump& l) {
+        QString text = l.links.isEmpty() ? QStringLiteral("no link with mass") : l.links.join(QStringLiteral(", "));
+        if (!l.massless.isEmpty())
+            text += QStringLiteral("; mass 0 or no <inertial>: ") + l.massless.join(QStringLiteral(", "));
+        return text;
+    };
+    for (int seg = 1; seg < 4; ++seg) {
+        const Lump &l = lumps[0][seg], &r = lumps[1][seg];
+        if (std::abs(l.mass - r.mass) <= kSideMassTolerance * std::max(l.mass, r.mass))
+            continue;
+        out.warnings << QStringLiteral("the left and right %1 masses differ: left %2 kg (%3), right %4 kg (%5): both "
+                                       "legs take their mean %6 kg; give every link its <inertial> if one is missing")
+                            .arg(QLatin1String(segments[seg - 1]))
+                            .arg(l.mass, 0, 'g', 6)
+                            .arg(links(l))
+                            .arg(r.mass, 0, 'g', 6)
+                            .arg(links(r))
+                            .arg(0.5 * (l.mass + r.mass), 0, 'g', 6);
+    }
+}
+
 void lumpMasses(const Frame& f, SagittalProjection& out)
 {
     Lump lumps[2][4];  // [side][torso, thigh, shank, foot]; the torso is lumps[0][0]
@@ -136,9 +166,12 @@ void lumpMasses(const Frame& f, SagittalProjection& out)
     for (size_t i = 0; i < f.d.links.size(); ++i) {
         const UrdfLink& link = f.d.links[i];
         out.urdfMass += link.mass;
-        if (link.mass <= 0.0)
-            continue;
         const auto [side, seg] = segmentOf(f, int(i));
+        if (link.mass <= 0.0) {
+            lumps[side][seg].massless << QLatin1Char('"') + link.name + QLatin1Char('"');
+            continue;
+        }
+        lumps[side][seg].links << QLatin1Char('"') + link.name + QLatin1Char('"');
         lumps[side][seg].mass += link.mass;
         lumps[side][seg].moment += link.mass * (f.frames[i] * link.com);
         out.lumped.push_back({link.name,
@@ -173,6 +206,7 @@ void lumpMasses(const Frame& f, SagittalProjection& out)
     out.biped.foot.mass = 0.5 * (mL + mR);
     out.biped.foot.com =
         mL + mR > 0.0 ? Eigen::Vector2d((mL * footCom[0] + mR * footCom[1]) / (mL + mR)) : Eigen::Vector2d::Zero();
+    compareSides(lumps, out);
 }
 
 /// Both legs' geometry as one (the mean, or the chosen leg), with a warning when they differ by more than 1 mm.
