@@ -65,6 +65,7 @@ private Q_SLOTS:
     void limitDefaultsAreSaidPerJoint();
     void oneSidedMassIsSaid();
     void sidesDifferingByAFewPercentAreNamed();
+    void mimicJointInALegIsRefused();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -120,6 +121,19 @@ void TestUrdfHonest::sidesDifferingByAFewPercentAreNamed()
              qPrintable(r.warnings.join('\n')));
     const UrdfImport close = importUrdf(one);  // 1 %: within the tolerance
     QVERIFY2(close.robot && close.warnings.isEmpty(), qPrintable(close.warnings.join('\n')));
+}
+
+void TestUrdfHonest::mimicJointInALegIsRefused()
+{
+    QTemporaryDir dir;
+    const QString path = edited(dir, "planar6.urdf",
+                                {{"<parent link=\"l_thigh\"/>", "<parent link=\"l_thigh\"/><mimic joint=\"l_hip\"/>"}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY(!r.robot);
+    QCOMPARE(r.refusal, path + QStringLiteral(": joint \"l_knee\" of the left leg: <mimic joint=\"l_hip\">: it follows "
+                                              "\"l_hip\", and GaitSwarm moves each leg joint on its own (or holds it "
+                                              "at 0); remove the <mimic>, or make the joint fixed"));
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

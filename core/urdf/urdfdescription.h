@@ -43,6 +43,7 @@ struct UrdfJoint {
     double lower = 0.0, upper = 0.0;  ///< rad (revolute)
     double effort = 0.0;              ///< N m (revolute)
     double velocity = 0.0;            ///< rad/s (revolute)
+    QString mimics;                   ///< <mimic joint>: the joint this one follows; empty when it moves on its own
     bool moves() const { return type != UrdfJointType::Fixed; }
 };
 

@@ -182,6 +182,23 @@ QString reversedLimit(const UrdfDescription& d, const LegStructure& legs)
     return QString();
 }
 
+/// Empty unless a moving joint of a leg follows another (<mimic>): GaitSwarm drives its pitch joints on their own
+/// and holds the others at 0, which would break the coupling silently.
+QString mimicInLeg(const UrdfDescription& d, const LegStructure& legs)
+{
+    for (int side = 0; side < 2; ++side) {
+        std::vector<int> joints = legs.legs[side].frozen;
+        joints.insert(joints.end(), legs.legs[side].pitch.begin(), legs.legs[side].pitch.end());
+        for (const int j : joints)
+            if (const UrdfJoint& u = d.joints[size_t(j)]; !u.mimics.isEmpty())
+                return QStringLiteral("joint \"%1\" of the %2 leg: <mimic joint=\"%3\">: it follows \"%3\", and "
+                                      "GaitSwarm moves each leg joint on its own (or holds it at 0); remove the "
+                                      "<mimic>, or make the joint fixed")
+                    .arg(u.name, side == 0 ? QStringLiteral("left") : QStringLiteral("right"), u.mimics);
+    }
+    return QString();
+}
+
 }  // namespace
 
 UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const UrdfImportOptions& options)
@@ -210,6 +227,8 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
         return refuse(found.refusal);
     r.legs = found.legs;
     if (const QString e = reversedLimit(urdf, *r.legs); !e.isEmpty())
+        return refuse(e);
+    if (const QString e = mimicInLeg(urdf, *r.legs); !e.isEmpty())
         return refuse(e);
     listFrozen(r);
     r.projection = projectSagittal(urdf, boxes, *r.legs, options.leg);

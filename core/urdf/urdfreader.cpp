@@ -114,6 +114,8 @@ UrdfJoint toJoint(const urdf::Joint& j, const UrdfDescription& d)
         joint.effort = j.limits->effort;
         joint.velocity = j.limits->velocity;
     }
+    if (j.mimic)
+        joint.mimics = QString::fromStdString(j.mimic->joint_name);
     return joint;
 }
 
