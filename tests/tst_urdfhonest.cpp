@@ -66,6 +66,7 @@ private Q_SLOTS:
     void oneSidedMassIsSaid();
     void sidesDifferingByAFewPercentAreNamed();
     void mimicJointInALegIsRefused();
+    void equalLimitsAreRefused();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -134,6 +135,19 @@ void TestUrdfHonest::mimicJointInALegIsRefused()
     QCOMPARE(r.refusal, path + QStringLiteral(": joint \"l_knee\" of the left leg: <mimic joint=\"l_hip\">: it follows "
                                               "\"l_hip\", and GaitSwarm moves each leg joint on its own (or holds it "
                                               "at 0); remove the <mimic>, or make the joint fixed"));
+}
+
+void TestUrdfHonest::equalLimitsAreRefused()
+{
+    QTemporaryDir dir;
+    const QString path = edited(dir, "planar6.urdf", {{"lower=\"0\" upper=\"2.2\"", "lower=\"0.5\" upper=\"0.5\"", 2}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY(!r.robot);
+    QVERIFY2(
+        r.refusal.endsWith(": joint \"r_knee\": <limit lower=\"0.5\" upper=\"0.5\">: lower equals upper, the joint "
+                           "cannot move: give its range, or make it a fixed joint if it is one (rad)"),
+        qPrintable(r.refusal));
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

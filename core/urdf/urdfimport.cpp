@@ -167,17 +167,21 @@ void listFrozen(UrdfImport& r)
                                  side == 0 ? QStringLiteral("left") : QStringLiteral("right"));
 }
 
-/// Empty unless a pitch joint's <limit> has lower above upper (urdfdom takes it as written).
+/// Empty unless a pitch joint's <limit> has lower above upper (urdfdom takes it as written) or equal to it (the
+/// joint cannot move: a walk on it converges on no frame).
 QString reversedLimit(const UrdfDescription& d, const LegStructure& legs)
 {
     for (const UrdfLeg& leg : legs.legs)
         for (const int j : leg.pitch) {
             const UrdfJoint& u = d.joints[size_t(j)];
-            if (u.lower > u.upper)
-                return QStringLiteral("joint \"%1\": <limit lower=\"%2\" upper=\"%3\">: lower is above upper (rad)")
+            if (u.lower >= u.upper)
+                return QStringLiteral("joint \"%1\": <limit lower=\"%2\" upper=\"%3\">: %4 (rad)")
                     .arg(u.name)
                     .arg(u.lower)
-                    .arg(u.upper);
+                    .arg(u.upper)
+                    .arg(u.lower > u.upper ? QStringLiteral("lower is above upper")
+                                           : QStringLiteral("lower equals upper, the joint cannot move: give its "
+                                                            "range, or make it a fixed joint if it is one"));
         }
     return QString();
 }
