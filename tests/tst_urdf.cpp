@@ -542,16 +542,15 @@ void TestUrdf::mapOverridesTheDetection()
     QCOMPARE(r.projection.joints[1].urdfJoint, QStringLiteral("l_knee"));
     QVERIFY(r.projection.joints[1].why.startsWith(QStringLiteral("--map")));
     QVERIFY(r.projection.joints[0].why.contains(QStringLiteral("0.0 degrees from the lateral axis")));
-    // A full map tells the sides: swapped, the legs swap.
+    // The feet tell the sides: a full map with the sides swapped would turn the robot round, and is refused.
     UrdfImportOptions swapped;
     const QStringList names = {"r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"};
     for (int i = 0; i < 6; ++i)
         swapped.map.insert(QLatin1String(kBipedJointNames[size_t(i)]), names[i]);
-    const UrdfImport s = imported("planar6.urdf", swapped);
-    QVERIFY(s.robot);
-    QCOMPARE(s.projection.joints[0].urdfJoint, QStringLiteral("r_hip"));
-    QCOMPARE(s.legs->sidesFrom, QStringLiteral("--map"));
-    QCOMPARE(s.projection.joints[0].sign, 1);  // seen from the swapped sides, +y points right
+    const UrdfImport s = importUrdf(kDir + "planar6.urdf", swapped);
+    QVERIFY(!s.robot);
+    QVERIFY2(s.refusal.contains(R"(--map left_hip=r_hip: joint "r_hip" is not on the left leg)"),
+             qPrintable(s.refusal));
 }
 
 void TestUrdf::legChoice()

@@ -73,7 +73,9 @@ void TestUrdfCli::printsJson()
     QCOMPARE(o.value("joints").toArray().at(0).toObject().value("urdf_joint").toString(), QStringLiteral("l_hip"));
     QVERIFY(o.value("joints").toArray().at(0).toObject().value("why").toString().startsWith("--map"));
     QCOMPARE(o.value("lengths_m").toObject().value("thigh").toDouble(), 0.1);
-    QCOMPARE(o.value("sides_from").toString(), QStringLiteral("--map"));
+    // The feet tell the sides (a --map decides only what they cannot: a swapped side is refused).
+    QCOMPARE(o.value("sides_from").toString(),
+             QStringLiteral("the feet reach farther forward than back, and up x forward points left"));
 }
 
 void TestUrdfCli::aFailedWriteIsNotReportedImported()
@@ -119,6 +121,9 @@ void TestUrdfCli::refusesAndWritesNothing_data()
                                << "--leg middle: must be left or right";
     QTest::addRow("bad --map") << QStringList{kDir + "planar6.urdf", "--map", "left_hip"}
                                << "--map left_hip: \"left_hip\" is not GAITSWARM_JOINT=URDF_JOINT";
+    QTest::addRow("--map of the other side") << QStringList{kDir + "planar6.urdf", "--map", "left_knee=r_knee"}
+                                             << "joint \"r_knee\" is not on the left leg from \"pelvis\" to "
+                                                "\"l_foot\" but on the right leg";
     QTest::addRow("missing file") << QStringList{kDir + "nothere.urdf"} << "nothere.urdf: cannot read";
 }
 

@@ -67,6 +67,8 @@ private Q_SLOTS:
     void sidesDifferingByAFewPercentAreNamed();
     void mimicJointInALegIsRefused();
     void equalLimitsAreRefused();
+    void mapToTheOtherSideIsRefused();
+    void mapToANonPitchJointSaysSo();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -148,6 +150,44 @@ void TestUrdfHonest::equalLimitsAreRefused()
         r.refusal.endsWith(": joint \"r_knee\": <limit lower=\"0.5\" upper=\"0.5\">: lower equals upper, the joint "
                            "cannot move: give its range, or make it a fixed joint if it is one (rad)"),
         qPrintable(r.refusal));
+}
+
+void TestUrdfHonest::mapToTheOtherSideIsRefused()
+{
+    // One joint of the other side decided the sides: the robot was imported facing backwards, exit 0.
+    for (const QString& map : {QStringLiteral("r_knee"), QStringLiteral("r_hip")}) {
+        UrdfImportOptions o;
+        o.map.insert(map == "r_knee" ? "left_knee" : "left_hip", map);
+        const UrdfImport r = importUrdf(kDir + "planar6.urdf", o);
+        QVERIFY2(!r.robot, qPrintable(map));
+        QVERIFY2(
+            r.refusal.contains(QStringLiteral("joint \"%1\" is not on the left leg from \"pelvis\" to \"l_foot\" but "
+                                              "on the right leg (left and right from the feet reach farther "
+                                              "forward than back, and up x forward points left): a joint of the "
+                                              "other side would import the robot facing backwards; map it to "
+                                              "right_%2")
+                                   .arg(map, map.mid(2))),
+            qPrintable(r.refusal));
+    }
+    UrdfImportOptions same;  // the same side is taken as before
+    same.map.insert("right_knee", "r_knee");
+    QVERIFY(importUrdf(kDir + "planar6.urdf", same).robot);
+}
+
+void TestUrdfHonest::mapToANonPitchJointSaysSo()
+{
+    // "has 3 pitch joint(s) ... GaitSwarm needs exactly three" contradicted itself.
+    UrdfImportOptions o;
+    o.map.insert("left_knee", "l_hip_roll");
+    const UrdfImport r = importUrdf(kDir + "biped12.urdf", o);
+    QVERIFY(!r.robot);
+    QVERIFY2(r.refusal.contains("3 pitch joint(s) found (\"l_hip_pitch\", \"l_knee\", \"l_ankle_pitch\") and --map "
+                                "left_knee=l_hip_roll (axis "),
+             qPrintable(r.refusal));
+    QVERIFY2(r.refusal.contains("degrees from the lateral axis: not a pitch joint) make more than the three "
+                                "GaitSwarm takes (hip, knee, ankle)"),
+             qPrintable(r.refusal));
+    QVERIFY(!r.refusal.contains("needs exactly three"));
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

@@ -239,11 +239,11 @@ int sideFromNames(Work& w)
 
 QString tellSides(Work& w)
 {
-    int side = sideFromMap(w);
-    if (side != 0)
+    // The feet first: a --map naming a joint of the other side must not turn the robot round (heel and toe
+    // exchanged, every sign flipped); assignPitch refuses it. The map decides only what the feet cannot.
+    int side = sideFromFeet(w);
+    if (side == 0 && (side = sideFromMap(w)) != 0)
         w.sidesFrom = QStringLiteral("--map");
-    if (side == 0)
-        side = sideFromFeet(w);
     if (side == 0)
         side = sideFromNames(w);
     if (side == 0)
@@ -291,6 +291,50 @@ QString pitchCandidates(const Work& w, int side, std::vector<int>& found, std::v
     return QString();
 }
 
+/// A mapped joint not on its leg: on the other leg (a swapped side), or on neither.
+QString offTheLeg(const Work& w, int side, int role, int joint)
+{
+    const UrdfDescription& d = w.c.d;
+    const QString label =
+        legLabel(d, w.trunk, w.legs[side], side == 0 ? QStringLiteral("left") : QStringLiteral("right"));
+    const QString other = side == 0 ? QStringLiteral("right") : QStringLiteral("left");
+    const QString head =
+        QStringLiteral("--map %1=%2: joint \"%2\" is not on the %3")
+            .arg(QLatin1String(kBipedJointNames[size_t(3 * side + role)]), d.joints[size_t(joint)].name, label);
+    const auto& chain = w.legs[1 - side].chain;
+    if (std::find(chain.begin(), chain.end(), joint) == chain.end())
+        return head;
+    return head + QStringLiteral(" but on the %1 leg (left and right from %2): a joint of the other side would import "
+                                 "the robot facing backwards; map it to %1_%3")
+                      .arg(other, w.sidesFrom, QLatin1String(kBipedJointNames[size_t(role)]).mid(5));
+}
+
+/// More joints than hip, knee and ankle: the pitch joints found and a mapped joint that is not one of them.
+QString tooManyWithMap(const Work& w, int side, const std::vector<int>& found)
+{
+    const UrdfDescription& d = w.c.d;
+    const QString label =
+        legLabel(d, w.trunk, w.legs[side], side == 0 ? QStringLiteral("left") : QStringLiteral("right"));
+    QStringList extra;
+    for (int r = 0; r < 3; ++r) {
+        const int m = w.mapped[size_t(3 * side + r)];
+        if (m < 0 || std::find(found.begin(), found.end(), m) != found.end())
+            continue;
+        const Eigen::Vector3d axis = worldAxis(d, w.c.frames, m);
+        extra << QStringLiteral(
+                     "--map %1=%2 (axis %3 in the world, %4 degrees from the lateral axis: not a pitch joint)")
+                     .arg(QLatin1String(kBipedJointNames[size_t(3 * side + r)]), d.joints[size_t(m)].name,
+                          vectorText(axis))
+                     .arg(std::acos(std::min(1.0, std::abs(axis.dot(w.lateral0)))) * 180.0 / 3.14159265358979323846, 0,
+                          'f', 1);
+    }
+    return QStringLiteral("the %1: %2 pitch joint(s) found (%3) and %4 make more than the three GaitSwarm takes (hip, "
+                          "knee, ankle): map all three of the leg's joints, or map a pitch joint")
+        .arg(label)
+        .arg(found.size())
+        .arg(jointList(d, found), extra.join(QStringLiteral(", ")));
+}
+
 QString assignPitch(Work& w, int side)
 {
     const UrdfDescription& d = w.c.d;
@@ -307,8 +351,7 @@ QString assignPitch(Work& w, int side)
         if (m < 0)
             continue;
         if (std::find(leg.chain.begin(), leg.chain.end(), m) == leg.chain.end())
-            return QStringLiteral("--map %1=%2: joint \"%2\" is not on the %3")
-                .arg(QLatin1String(kBipedJointNames[size_t(3 * side + r)]), d.joints[size_t(m)].name, label);
+            return offTheLeg(w, side, r, m);
         if (std::find(joined.begin(), joined.end(), m) == joined.end())
             joined.push_back(m);
     }
@@ -324,6 +367,8 @@ QString assignPitch(Work& w, int side)
         else if (at != found.end())
             leg.why[size_t(r)] = why[size_t(at - found.begin())];
     }
+    if (std::find(leg.pitch.begin(), leg.pitch.end(), -1) != leg.pitch.end() && joined.size() > found.size())
+        return tooManyWithMap(w, side, found);
     if (std::find(leg.pitch.begin(), leg.pitch.end(), -1) != leg.pitch.end())
         return QStringLiteral("the %1 has %2 pitch joint(s) (%3), joints whose axis lies within 10 degrees of the "
                               "lateral axis: GaitSwarm needs exactly three (hip, knee, ankle); name them with --map")
