@@ -390,8 +390,8 @@ void TestUrdf::refusals_data()
     QTest::addColumn<QString>("message");
     QTest::addRow("xacro") << "robot.urdf.xacro"
                            << ""
-                           << "robot.urdf.xacro: a xacro file (it contains \"xacro:\"): expand it first: `xacro "
-                              "robot.urdf.xacro > robot.urdf`";
+                           << "robot.urdf.xacro: a xacro file (the element <xacro:property> at line 4): expand it "
+                              "first: `xacro robot.urdf.xacro > robot.urdf`";
     QTest::addRow("malformed XML") << "broken.urdf"
                                    << ""
                                    << "broken.urdf: not a URDF robot urdfdom can read: Error reading end tag.; "

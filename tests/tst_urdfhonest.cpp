@@ -69,6 +69,8 @@ private Q_SLOTS:
     void equalLimitsAreRefused();
     void mapToTheOtherSideIsRefused();
     void mapToANonPitchJointSaysSo();
+    void xacroInCommentsIsPlainUrdf();
+    void xacroElementsAndExpressionsAreRefused();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -188,6 +190,37 @@ void TestUrdfHonest::mapToANonPitchJointSaysSo()
                                 "GaitSwarm takes (hip, knee, ankle)"),
              qPrintable(r.refusal));
     QVERIFY(!r.refusal.contains("needs exactly three"));
+}
+
+void TestUrdfHonest::xacroInCommentsIsPlainUrdf()
+{
+    // What xacro leaves in the URDF it generates: the source's lines inside comments.
+    QTemporaryDir dir;
+    const QString path = edited(
+        dir, "planar6.urdf",
+        {{"<robot name=\"planar6\">",
+          "<robot name=\"planar6\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">"
+          "\n  <!-- <xacro:property name=\"pi\" value=\"3.14159\"/> -->\n  <!-- origin xyz=\"0 0 ${-pi}\" -->"}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QCOMPARE(r.robot->biped.thigh.length, 0.1);
+}
+
+void TestUrdfHonest::xacroElementsAndExpressionsAreRefused()
+{
+    const UrdfImport x = importUrdf(kDir + "robot.urdf.xacro");
+    QVERIFY(!x.robot);
+    QVERIFY2(x.refusal.endsWith("robot.urdf.xacro: a xacro file (the element <xacro:property> at line 4): expand it "
+                                "first: `xacro robot.urdf.xacro > robot.urdf`"),
+             qPrintable(x.refusal));
+    QTemporaryDir dir;
+    const QString expr = edited(dir, "planar6.urdf", {{"<origin xyz=\"0 0 -0.1\"/>", "<origin xyz=\"0 0 ${-t}\"/>"}});
+    QVERIFY(!expr.isEmpty());
+    const UrdfImport e = importUrdf(expr);
+    QVERIFY(!e.robot);
+    QVERIFY2(e.refusal.contains("a xacro file (the xacro expression xyz=\"0 0 ${-t}\" in <origin> at line 19)"),
+             qPrintable(e.refusal));
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

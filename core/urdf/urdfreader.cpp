@@ -162,6 +162,39 @@ QString xmlProblem(const QByteArray& text)
         .arg(xml.errorString());
 }
 
+/// What makes `text` a xacro file, judged by what an XML reader sees (elements, their namespace, attribute values),
+/// never by text inside comments: a URDF that xacro generated keeps `<!-- <xacro:property .../> -->` lines. Empty for
+/// plain URDF (and for malformed XML, which urdfdom then names).
+QString xacroMark(const QByteArray& text)
+{
+    static const QLatin1String prefix("xacro:");
+    QXmlStreamReader xml(text);
+    xml.setNamespaceProcessing(false);  // an undeclared xacro: prefix is still seen, not an error
+    while (!xml.atEnd() && xml.readNext() != QXmlStreamReader::Invalid) {
+        if (xml.isCharacters() && xml.text().contains(QLatin1String("${")))
+            return QStringLiteral("the xacro expression \"%1\" at line %2")
+                .arg(xml.text().toString().simplified().left(60))
+                .arg(xml.lineNumber());
+        if (!xml.isStartElement())
+            continue;
+        const QString name = xml.qualifiedName().toString();
+        const auto where = [&](const QString& what) {
+            return QStringLiteral("%1 at line %2").arg(what).arg(xml.lineNumber());
+        };
+        if (name.startsWith(prefix))
+            return where(QStringLiteral("the element <%1>").arg(name));
+        for (const QXmlStreamAttribute& a : xml.attributes()) {
+            const QString value = a.value().toString();
+            if (a.qualifiedName().startsWith(QLatin1String("xmlns")) && value.contains(QLatin1String("wiki/xacro")))
+                continue;  // declaring the namespace alone does not make a file xacro
+            if (value.contains(QLatin1String("${")) || value.contains(QLatin1String("$(")))
+                return where(QStringLiteral("the xacro expression %1=\"%2\" in <%3>")
+                                 .arg(a.qualifiedName().toString(), value.left(60), name));
+        }
+    }
+    return QString();
+}
+
 /// urdfdom logs through one global handler: one parse at a time.
 std::mutex parseMutex;
 
@@ -169,11 +202,9 @@ std::mutex parseMutex;
 
 UrdfRead parseUrdf(const QByteArray& text, const QString& fileLabel)
 {
-    if (text.contains("xacro:") || text.contains("${"))
-        return {std::nullopt,
-                QStringLiteral("%1: a xacro file (it contains %2): expand it first: `xacro %3 > %4`")
-                    .arg(fileLabel, text.contains("xacro:") ? QStringLiteral("\"xacro:\"") : QStringLiteral("\"${\""),
-                         QFileInfo(fileLabel).fileName(), expandedName(fileLabel))};
+    if (const QString xacro = xacroMark(text); !xacro.isEmpty())
+        return {std::nullopt, QStringLiteral("%1: a xacro file (%2): expand it first: `xacro %3 > %4`")
+                                  .arg(fileLabel, xacro, QFileInfo(fileLabel).fileName(), expandedName(fileLabel))};
     urdf::ModelInterfaceSharedPtr model;
     CollectingHandler handler;
     {
