@@ -71,6 +71,7 @@ private Q_SLOTS:
     void mapToANonPitchJointSaysSo();
     void xacroInCommentsIsPlainUrdf();
     void xacroElementsAndExpressionsAreRefused();
+    void footMeshNotFoundRefusalNamesTheMesh();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -221,6 +222,22 @@ void TestUrdfHonest::xacroElementsAndExpressionsAreRefused()
     QVERIFY(!e.robot);
     QVERIFY2(e.refusal.contains("a xacro file (the xacro expression xyz=\"0 0 ${-t}\" in <origin> at line 19)"),
              qPrintable(e.refusal));
+}
+
+void TestUrdfHonest::footMeshNotFoundRefusalNamesTheMesh()
+{
+    // A foot with a mesh only, not found: the refusal said to give the mesh, not which file nor where it looked.
+    QTemporaryDir dir;
+    const QString path =
+        edited(dir, "meshfoot.urdf", {{"package://gs_test/meshes/foot.stl", "package://gs_test/meshes/sole.stl", 0}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY(!r.robot);
+    QVERIFY2(r.refusal.contains("foot \"l_foot\": the sole cannot be placed below the ankle \"l_ankle\""),
+             qPrintable(r.refusal));
+    QVERIFY2(r.refusal.contains(QStringLiteral("; mesh \"package://gs_test/meshes/sole.stl\" not found (tried ") +
+                                QDir::cleanPath(dir.path() + "/gs_test/meshes/sole.stl")),
+             qPrintable(r.refusal));
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

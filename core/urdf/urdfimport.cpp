@@ -236,8 +236,10 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
         return refuse(e);
     listFrozen(r);
     r.projection = projectSagittal(urdf, boxes, *r.legs, options.leg);
-    if (!r.projection.refusal.isEmpty())
-        return refuse(r.projection.refusal);
+    if (!r.projection.refusal.isEmpty())  // with the meshes not found or not read: which file, where it was looked for
+        return refuse(meshProblems.isEmpty() ? r.projection.refusal
+                                             : r.projection.refusal + QStringLiteral("; ") +
+                                                   QStringList(meshProblems.values()).join(QStringLiteral("; ")));
     for (auto it = meshProblems.begin(); it != meshProblems.end(); ++it)
         r.warnings << it.value();
     r.warnings << r.projection.warnings;
