@@ -72,6 +72,7 @@ private Q_SLOTS:
     void xacroInCommentsIsPlainUrdf();
     void xacroElementsAndExpressionsAreRefused();
     void footMeshNotFoundRefusalNamesTheMesh();
+    void meshNameCaseMismatch();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -238,6 +239,30 @@ void TestUrdfHonest::footMeshNotFoundRefusalNamesTheMesh()
     QVERIFY2(r.refusal.contains(QStringLiteral("; mesh \"package://gs_test/meshes/sole.stl\" not found (tried ") +
                                 QDir::cleanPath(dir.path() + "/gs_test/meshes/sole.stl")),
              qPrintable(r.refusal));
+}
+
+void TestUrdfHonest::meshNameCaseMismatch()
+{
+    QTemporaryDir dir;
+    QVERIFY(QDir(dir.path()).mkdir("meshes"));
+    QVERIFY(QFile::copy(kDir + "meshes/foot.stl", dir.filePath("meshes/foot.stl")));
+    const QString path =
+        edited(dir, "meshfoot.urdf", {{"package://gs_test/meshes/foot.stl", "package://gs_test/meshes/foot.STL", 0}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QVERIFY(r.projection.legs[0].soleFromGeometry && r.projection.legs[1].soleFromGeometry);
+    QVERIFY(std::abs(r.robot->biped.foot.toe - 0.08) < 1e-9);
+    QCOMPARE(r.warnings,
+             QStringList{QStringLiteral("mesh \"package://gs_test/meshes/foot.STL\" not found as spelt; %1 (the "
+                                        "name's case differs) used: the only file that matches it ignoring case; "
+                                        "correct the URDF's name or the file's")
+                             .arg(QDir::cleanPath(dir.filePath("meshes/foot.stl")))});
+    // Two files that match ignoring case: neither is guessed.
+    QVERIFY(QFile::copy(kDir + "meshes/foot.stl", dir.filePath("meshes/FOOT.stl")));
+    const UrdfImport two = importUrdf(path);
+    QVERIFY(!two.robot);
+    QVERIFY2(two.refusal.contains("; 2 files match it ignoring case: "), qPrintable(two.refusal));
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

@@ -116,6 +116,27 @@ QStringList meshCandidates(const QString& filename, const QString& urdfDir, cons
     return out;
 }
 
+namespace {
+
+/// The files, in the candidates' folders, named as a candidate ignoring case.
+QStringList caseInsensitiveMatches(const QStringList& candidates)
+{
+    QStringList out;
+    for (const QString& c : candidates) {
+        const QFileInfo want(c);
+        const QDir dir = want.dir();
+        if (!dir.exists())
+            continue;
+        for (const QString& name : dir.entryList(QDir::Files))
+            if (name.compare(want.fileName(), Qt::CaseInsensitive) == 0)
+                out << QDir::cleanPath(dir.filePath(name));
+    }
+    out.removeDuplicates();
+    return out;
+}
+
+}  // namespace
+
 MeshBounds boundMesh(const QString& filename, const QString& urdfDir, const QStringList& packagePaths)
 {
     MeshBounds out;
@@ -126,9 +147,20 @@ MeshBounds boundMesh(const QString& filename, const QString& urdfDir, const QStr
             break;
         }
     if (out.path.isEmpty()) {
-        out.problem =
-            QStringLiteral("mesh \"%1\" not found (tried %2)").arg(filename, candidates.join(QStringLiteral(", ")));
-        return out;
+        const QStringList other = caseInsensitiveMatches(candidates);
+        if (other.size() != 1) {
+            out.problem = QStringLiteral("mesh \"%1\" not found (tried %2)%3")
+                              .arg(filename, candidates.join(QStringLiteral(", ")),
+                                   other.isEmpty() ? QString()
+                                                   : QStringLiteral("; %1 files match it ignoring case: %2")
+                                                         .arg(other.size())
+                                                         .arg(other.join(QStringLiteral(", "))));
+            return out;
+        }
+        out.path = other.front();
+        out.note = QStringLiteral("mesh \"%1\" not found as spelt; %2 (the name's case differs) used: the only file "
+                                  "that matches it ignoring case; correct the URDF's name or the file's")
+                       .arg(filename, out.path);
     }
     QByteArray data;
     if (const QString e = readWholeFile(out.path, data, kMaxMeshBytes); !e.isEmpty()) {

@@ -16,9 +16,10 @@ namespace {
 
 QString deg(double rad) { return QString::number(radToDeg(rad), 'g', 6); }
 
-/// Every collision mesh bounded where it can be; a foot's mesh that cannot is said in `warnings`.
+/// Every collision mesh bounded where it can be: what could not be in `problems`, a file found by another case in
+/// `notes` (both by the URDF's filename).
 MeshBoxes boundMeshes(const UrdfDescription& d, const QString& dir, const QStringList& packagePaths,
-                      QMap<QString, QString>& problems)
+                      QMap<QString, QString>& problems, QMap<QString, QString>& notes)
 {
     MeshBoxes boxes(d.links.size());
     for (size_t l = 0; l < d.links.size(); ++l)
@@ -31,6 +32,8 @@ MeshBoxes boundMeshes(const UrdfDescription& d, const QString& dir, const QStrin
             boxes[l].push_back(b.box);
             if (!b.box)
                 problems.insert(s.meshFile, b.problem);
+            if (!b.note.isEmpty())
+                notes.insert(s.meshFile, b.note);
         }
     return boxes;
 }
@@ -224,8 +227,8 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
     }
     if (!(mass > 0.0))
         return refuse(QStringLiteral("no link has a mass (no <inertial><mass> anywhere): GaitSwarm needs the masses"));
-    QMap<QString, QString> meshProblems;
-    const MeshBoxes boxes = boundMeshes(urdf, urdfDir, options.packagePaths, meshProblems);
+    QMap<QString, QString> meshProblems, meshNotes;
+    const MeshBoxes boxes = boundMeshes(urdf, urdfDir, options.packagePaths, meshProblems, meshNotes);
     const LegDetection found = detectLegs(urdf, boxes, options.map);
     if (!found.legs)
         return refuse(found.refusal);
@@ -240,8 +243,7 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
         return refuse(meshProblems.isEmpty() ? r.projection.refusal
                                              : r.projection.refusal + QStringLiteral("; ") +
                                                    QStringList(meshProblems.values()).join(QStringLiteral("; ")));
-    for (auto it = meshProblems.begin(); it != meshProblems.end(); ++it)
-        r.warnings << it.value();
+    r.warnings << meshNotes.values() << meshProblems.values();
     r.warnings << r.projection.warnings;
     narrowToOneTurn(r.projection.biped, r.warnings);
     RobotDescription robot;
