@@ -490,24 +490,27 @@ void TestUrdf::hostileNumbersAreRefused()
 
 void TestUrdf::servoLimitsAreMovedIntoTheRobotFileRange()
 {
-    // Placeholders real exporters write: velocity 100 rad/s (5730 deg/s), a full-size robot's 300 N m; and a
-    // ten-times-too-small effort. The robot file takes [1, 3600] deg/s and [0.01, 100] N m.
+    // Placeholders real exporters write: velocity 100 rad/s (5730 deg/s), effort 3000 N m; and a ten-times-too-small
+    // effort. The robot file takes [1, 3600] deg/s and [0.01, 1000] N m (a full-size robot's 300 N m fit).
     QTemporaryDir dir;
     const QString path = dir.filePath("t.urdf");
-    QVERIFY(writePlanar6With(R"(effort="2.5" velocity="5.0")", R"(effort="300" velocity="100")", path, 1));
+    QVERIFY(writePlanar6With(R"(effort="2.5" velocity="5.0")", R"(effort="3000" velocity="100")", path, 1));
     QVERIFY(writePlanar6With(R"(effort="1.5" velocity="6.0")", R"(effort="0.001" velocity="6.0")", path, 1, path));
     const UrdfImport r = importUrdf(path, {});
     QVERIFY2(r.robot, qPrintable(r.refusal));
     const ServoCalibration& hip = r.robot->calibration[0];
     QCOMPARE(hip.maxSpeed, 3600.0 * kHalfTurn / 180.0);
-    QCOMPARE(hip.stallTorque, 100.0);
+    QCOMPARE(hip.stallTorque, 1000.0);
     QCOMPARE(r.robot->calibration[2].stallTorque, 0.01);
     QCOMPARE(r.robot->calibration[3].stallTorque, 2.5);  // the right hip, as written
     QVERIFY2(r.warnings.contains(R"(joint "l_hip": <limit velocity="100"> is 5729.58 deg/s, outside what a robot file )"
-                                 R"(takes [1, 3600] deg/s: 3600 deg/s used)"),
+                                 R"(takes [1, 3600] deg/s: 3600 deg/s used; the stream slows every step faster than )"
+                                 R"(that: the servo is slower than the URDF says)"),
              qPrintable(r.warnings.join('\n')));
-    QVERIFY(r.warnings.contains(R"(joint "l_ankle": <limit effort="0.001"> is 0.001 N m, outside what a robot file )"
-                                R"(takes [0.01, 100] N m: 0.01 N m used)"));
+    QVERIFY(
+        r.warnings.contains(R"(joint "l_ankle": <limit effort="0.001"> is 0.001 N m, outside what a robot file )"
+                            R"(takes [0.01, 1000] N m: 0.01 N m used; the simulation and the torque check take the )"
+                            R"(servo as stronger than the URDF says)"));
     QCOMPARE(saveRobotFile(*r.robot, dir.filePath("t.json")), QString());
     QVERIFY(loadRobotFile(dir.filePath("t.json")).robot);
 }

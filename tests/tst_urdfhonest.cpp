@@ -73,6 +73,7 @@ private Q_SLOTS:
     void xacroElementsAndExpressionsAreRefused();
     void footMeshNotFoundRefusalNamesTheMesh();
     void meshNameCaseMismatch();
+    void fullSizeEffortsFitTheRobotFile();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -263,6 +264,27 @@ void TestUrdfHonest::meshNameCaseMismatch()
     const UrdfImport two = importUrdf(path);
     QVERIFY(!two.robot);
     QVERIFY2(two.refusal.contains("; 2 files match it ignoring case: "), qPrintable(two.refusal));
+}
+
+void TestUrdfHonest::fullSizeEffortsFitTheRobotFile()
+{
+    // A full-size humanoid's 200 and 300 N m hip and knee were cut to 100 N m.
+    QTemporaryDir dir;
+    const QString path = edited(dir, "planar6.urdf",
+                                {{"effort=\"2.5\" velocity=\"5.0\"", "effort=\"200\" velocity=\"5.0\"", 1},
+                                 {"effort=\"2.5\" velocity=\"5.0\"", "effort=\"300\" velocity=\"5.0\"", 1},
+                                 {"effort=\"1.5\" velocity=\"6.0\"", "effort=\"5000\" velocity=\"6.0\"", 1}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QCOMPARE(r.robot->calibration[0].stallTorque, 200.0);
+    QCOMPARE(r.robot->calibration[1].stallTorque, 300.0);
+    QCOMPARE(r.robot->calibration[2].stallTorque, 1000.0);
+    QCOMPARE(warningWith(r, "l_ankle"),
+             QStringLiteral("joint \"l_ankle\": <limit effort=\"5000\"> is 5000 N m, outside what a robot file takes "
+                            "[0.01, 1000] N m: 1000 N m used; the simulation saturates the servo there and the "
+                            "torque check flags the frames above it: the servo is weaker than the URDF says"));
+    QCOMPARE(r.warnings.size(), 1);
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

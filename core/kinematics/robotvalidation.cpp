@@ -63,7 +63,11 @@ const FieldInfo kNumbers[kRobotNumberCount] = {
      .unit = "deg/s",
      .description = "How fast the servo may turn: faster steps are slowed when streaming.",
      .scale = kDegScale},
-    {.key = "stall_torque_nm", .min = 0.01, .max = 100, .unit = "N m", .description = "The torque the servo can hold."},
+    {.key = "stall_torque_nm",
+     .min = 0.01,
+     .max = 1000,
+     .unit = "N m",
+     .description = "The torque the servo can hold: a hobby servo's tenths of a N m to a full-size robot's actuators."},
 };
 
 /// How far a centre of mass may lie beyond its segment, as a share of the segment's extent (docs/robot-file.md): a

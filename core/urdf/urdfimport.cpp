@@ -38,22 +38,36 @@ MeshBoxes boundMeshes(const UrdfDescription& d, const QString& dir, const QStrin
     return boxes;
 }
 
+/// What a value moved into the robot file's range does to the imported robot.
+QString movedEffect(RobotNumber kind, bool raised)
+{
+    if (kind == RobotNumber::StallTorque)
+        return raised ? QStringLiteral("the simulation and the torque check take the servo as stronger than the URDF "
+                                       "says")
+                      : QStringLiteral("the simulation saturates the servo there and the torque check flags the "
+                                       "frames above it: the servo is weaker than the URDF says");
+    return raised ? QStringLiteral("the stream may command steps faster than the URDF's joint can turn")
+                  : QStringLiteral("the stream slows every step faster than that: the servo is slower than the URDF "
+                                   "says");
+}
+
 /// `value` (internal units) moved into the robot file's range for `kind`, with a warning naming the URDF joint when
-/// it had to be: a placeholder such as velocity="100" (rad/s) must not make the whole import fail.
+/// it had to be and what that does: a placeholder such as velocity="100" (rad/s) must not make the whole import fail.
 double inFileRange(RobotNumber kind, double value, const QString& joint, const char* attribute, QStringList& warnings)
 {
     const FieldInfo& f = robotNumber(kind);
     const double v = std::clamp(value, f.min * f.scale, f.max * f.scale);
     if (v != value)
         warnings << QStringLiteral("joint \"%1\": <limit %2=\"%3\"> is %4 %5, outside what a robot file takes [%6, %7] "
-                                   "%5: %8 %5 used")
+                                   "%5: %8 %5 used; %9")
                         .arg(joint, QLatin1String(attribute))
                         .arg(value, 0, 'g', 6)
                         .arg(value / f.scale, 0, 'g', 6)
                         .arg(QLatin1String(f.unit))
                         .arg(f.min)
                         .arg(f.max)
-                        .arg(v / f.scale, 0, 'g', 6);
+                        .arg(v / f.scale, 0, 'g', 6)
+                        .arg(movedEffect(kind, v > value));
     return v;
 }
 
