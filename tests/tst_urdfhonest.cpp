@@ -74,6 +74,8 @@ private Q_SLOTS:
     void footMeshNotFoundRefusalNamesTheMesh();
     void meshNameCaseMismatch();
     void fullSizeEffortsFitTheRobotFile();
+    void droppedTorsoComIsReportedWithItsEffect();
+    void fullSizeRobotImportsWithEveryWarning();
 };
 
 void TestUrdfHonest::limitDefaultsAreSaidPerJoint()
@@ -285,6 +287,47 @@ void TestUrdfHonest::fullSizeEffortsFitTheRobotFile()
                             "[0.01, 1000] N m: 1000 N m used; the simulation saturates the servo there and the "
                             "torque check flags the frames above it: the servo is weaker than the URDF says"));
     QCOMPARE(r.warnings.size(), 1);
+}
+
+void TestUrdfHonest::droppedTorsoComIsReportedWithItsEffect()
+{
+    // The pelvis COM 36 mm behind the hips: the file keeps its height only, the whole-body COM moves forward.
+    QTemporaryDir dir;
+    const QString path =
+        edited(dir, "planar6.urdf", {{"<origin xyz=\"0.01 0 0.05\"/>", "<origin xyz=\"-0.036 0 0.05\"/>"}});
+    QVERIFY(!path.isEmpty());
+    const UrdfImport r = importUrdf(path);
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    QVERIFY(std::abs(r.projection.comShift - 0.036 / 1.9) < 1e-12);
+    QCOMPARE(
+        warningWith(r, "COM offsets a robot file cannot represent"),
+        QStringLiteral("COM offsets a robot file cannot represent are dropped (the torso's COM lies 36.0 mm behind "
+                       "the hips, a robot file keeps its height only; leg segments' COMs are put on their axes): "
+                       "the whole-body COM at the zero pose moves 18.9 mm forward, 16% of the sole's 120.0 mm; the "
+                       "walk balances the imported robot, not the URDF's"));
+    QVERIFY(importReportText(r).contains("(the whole-body COM moves 18.9 mm forward at the zero pose)"));
+    const UrdfImport small = importUrdf(kDir + "planar6.urdf");  // 10 mm ahead: 5.3 mm back, under a tenth of the sole
+    QVERIFY(small.robot && small.warnings.isEmpty());
+    QVERIFY(std::abs(small.projection.comShift + 0.01 / 1.9) < 1e-12);
+}
+
+void TestUrdfHonest::fullSizeRobotImportsWithEveryWarning()
+{
+    // tests/data/urdf/fullsize.urdf: 59 kg, 200-300 N m, the torso's COM 36 mm behind the hips.
+    const UrdfImport r = importUrdf(kDir + "fullsize.urdf");
+    QVERIFY2(r.robot, qPrintable(r.refusal));
+    const BipedDescription& b = r.robot->biped;
+    QVERIFY(std::abs(b.torso.mass + 2 * (b.thigh.mass + b.shank.mass + b.foot.mass) - 59.0) < 1e-9);
+    QVERIFY(std::abs(b.thigh.length - 0.42) < 1e-12 && std::abs(b.foot.toe - 0.15) < 1e-12);
+    QCOMPARE(r.robot->calibration[0].stallTorque, 200.0);
+    QCOMPARE(r.robot->calibration[1].stallTorque, 300.0);
+    QCOMPARE(r.robot->calibration[2].stallTorque, 150.0);
+    QCOMPARE(r.robot->calibration[4].maxSpeed, 8.0);
+    QCOMPARE(r.frozen.size(), 4);
+    QCOMPARE(r.warnings.size(), 1);
+    QVERIFY2(r.warnings.front().contains("the torso's COM lies 36.0 mm behind the hips") &&
+                 r.warnings.front().contains("moves 23.8 mm forward, 11% of the sole's 220.0 mm"),
+             qPrintable(r.warnings.front()));
 }
 
 QTEST_GUILESS_MAIN(TestUrdfHonest)

@@ -183,6 +183,8 @@ void lumpMasses(const Frame& f, SagittalProjection& out)
     out.biped.torso.mass = lumps[0][0].mass;
     out.biped.torso.comOffset = lumps[0][0].mass > 0.0 ? torso.y() : 0.0;
     out.droppedComOffset = lumps[0][0].mass > 0.0 ? std::abs(torso.x()) : 0.0;
+    out.torsoComForward = lumps[0][0].mass > 0.0 ? torso.x() : 0.0;
+    double droppedMoment = lumps[0][0].mass * out.torsoComForward;  // kg m, forward: what the robot file cannot keep
     double offsets[2][2];
     Eigen::Vector2d footCom[2];
     for (int side = 0; side < 2; ++side) {
@@ -194,6 +196,7 @@ void lumpMasses(const Frame& f, SagittalProjection& out)
             offsets[side][seg] = c.dot(axis);
             if (lumps[side][seg + 1].mass > 0.0)
                 out.droppedComOffset = std::max(out.droppedComOffset, std::abs(c.x() * axis.y() - c.y() * axis.x()));
+            droppedMoment += lumps[side][seg + 1].mass * (c - c.dot(axis) * axis).x();
         }
         const Eigen::Vector2d ankle = f.sagittal(f.jointAt(leg.pitch[2]));
         const Eigen::Vector2d sole(ankle.x(), ankle.y() - out.legs[side].ankleHeight);
@@ -206,7 +209,27 @@ void lumpMasses(const Frame& f, SagittalProjection& out)
     out.biped.foot.mass = 0.5 * (mL + mR);
     out.biped.foot.com =
         mL + mR > 0.0 ? Eigen::Vector2d((mL * footCom[0] + mR * footCom[1]) / (mL + mR)) : Eigen::Vector2d::Zero();
+    out.comShift = out.urdfMass > 0.0 ? -droppedMoment / out.urdfMass : 0.0;
     compareSides(lumps, out);
+}
+
+/// The dropped COM offsets' effect on the whole-body COM, a warning when it moves by more than a tenth of the sole:
+/// enough to change where the robot balances over its feet.
+void sayComShift(SagittalProjection& out)
+{
+    const double sole = out.biped.foot.heel + out.biped.foot.toe;
+    if (std::abs(out.comShift) <= 0.1 * sole)
+        return;
+    const auto mm = [](double m) { return QString::number(std::abs(m) * 1e3, 'f', 1); };
+    out.warnings << QStringLiteral("COM offsets a robot file cannot represent are dropped (the torso's COM lies %1 mm "
+                                   "%2 the hips, a robot file keeps its height only; leg segments' COMs are put on "
+                                   "their axes): the whole-body COM at the zero pose moves %3 mm %4, %5% of the "
+                                   "sole's %6 mm; the walk balances the imported robot, not the URDF's")
+                        .arg(mm(out.torsoComForward),
+                             out.torsoComForward >= 0 ? QStringLiteral("ahead of") : QStringLiteral("behind"),
+                             mm(out.comShift), out.comShift >= 0 ? QStringLiteral("forward") : QStringLiteral("back"))
+                        .arg(100.0 * std::abs(out.comShift) / sole, 0, 'f', 0)
+                        .arg(mm(sole));
 }
 
 /// Both legs' geometry as one (the mean, or the chosen leg), with a warning when they differ by more than 1 mm.
@@ -293,6 +316,7 @@ SagittalProjection projectSagittal(const UrdfDescription& d, const MeshBoxes& bo
             return out;
         }
     lumpMasses(f, out);
+    sayComShift(out);
     out.biped.torso.length = torsoLength(f);
     if (out.biped.torso.length < kMm) {
         out.biped.torso.length = out.biped.thigh.length;

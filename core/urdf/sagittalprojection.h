@@ -51,6 +51,8 @@ struct SagittalProjection {
     std::vector<LumpedLink> lumped;       ///< every link with mass, in link order
     double urdfMass = 0.0;                ///< kg, the URDF's total
     double droppedComOffset = 0.0;        ///< m, the largest COM part perpendicular to its segment that was dropped
+    double torsoComForward = 0.0;         ///< m, the torso's COM ahead of the hips (dropped: the file keeps its height)
+    double comShift = 0.0;  ///< m, forward: how far the dropped offsets move the whole-body COM at the zero pose
     QStringList warnings;
     QString refusal;  ///< non-empty: nothing can be imported (the foot cannot be placed, limits do not overlap)
 };

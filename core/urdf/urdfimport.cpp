@@ -162,11 +162,13 @@ QString sourceText(const UrdfImport& r, const UrdfImportOptions& o)
     parts << QStringLiteral("masses: %1 kg in %2 links, every one on the segment it rides on, both legs' mean")
                  .arg(p.urdfMass)
                  .arg(p.lumped.size());
-    parts << QStringLiteral("dropped: lateral offsets up to %1 mm, COM offsets across a segment up to %2 mm")
+    parts << QStringLiteral("dropped: lateral offsets up to %1 mm, COM offsets across a segment up to %2 mm (the "
+                            "whole-body COM moves %3 mm forward at the zero pose)")
                  .arg(1e3 * std::max({p.legs[0].thighLateral, p.legs[0].shankLateral, p.legs[1].thighLateral,
                                       p.legs[1].shankLateral}),
                       0, 'f', 1)
-                 .arg(1e3 * p.droppedComOffset, 0, 'f', 1);
+                 .arg(1e3 * p.droppedComOffset, 0, 'f', 1)
+                 .arg(1e3 * p.comShift, 0, 'f', 1);
     parts << QStringLiteral("calibration: servo ids 1-6 in joint order, dxl_x, centre at the URDF's zero (set your "
                             "own ids and offsets); max_speed_deg_s and stall_torque_nm from <limit velocity effort>");
     for (const QString& w : r.warnings)

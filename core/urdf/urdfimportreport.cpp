@@ -86,9 +86,11 @@ QString importReportText(const UrdfImport& r)
     out += QStringLiteral("Lumped: %1\n").arg(lumped.join(QStringLiteral(", ")));
     out += QStringLiteral("Frozen at 0: %1\n")
                .arg(r.frozen.isEmpty() ? QStringLiteral("none") : r.frozen.join(QStringLiteral(", ")));
-    out += QStringLiteral("Dropped: lateral offsets up to %1 mm; COM offsets across a segment up to %2 mm\n")
+    out += QStringLiteral("Dropped: lateral offsets up to %1 mm; COM offsets across a segment up to %2 mm (the "
+                          "whole-body COM moves %3 mm forward at the zero pose)\n")
                .arg(1e3 * maxLateral(p), 0, 'f', 1)
-               .arg(1e3 * p.droppedComOffset, 0, 'f', 1);
+               .arg(1e3 * p.droppedComOffset, 0, 'f', 1)
+               .arg(1e3 * p.comShift, 0, 'f', 1);
     for (const QString& w : r.warnings)
         out += QStringLiteral("Warning: %1\n").arg(w);
     return out;
@@ -138,7 +140,8 @@ QJsonObject importReportJson(const UrdfImport& r)
     o.insert(QStringLiteral("lumped"), lumped);
     o.insert(QStringLiteral("frozen"), QJsonArray::fromStringList(r.frozen));
     o.insert(QStringLiteral("dropped"), QJsonObject{{QStringLiteral("lateral_offset_m"), maxLateral(p)},
-                                                    {QStringLiteral("com_offset_m"), p.droppedComOffset}});
+                                                    {QStringLiteral("com_offset_m"), p.droppedComOffset},
+                                                    {QStringLiteral("com_shift_m"), p.comShift}});
     o.insert(QStringLiteral("axes"), QJsonObject{{QStringLiteral("forward"), vecJson(r.legs->forward)},
                                                  {QStringLiteral("up"), vecJson(r.legs->up)},
                                                  {QStringLiteral("left"), vecJson(r.legs->left)}});
