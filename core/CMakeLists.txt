@@ -66,6 +66,7 @@ qt_add_library(gaitswarm_core STATIC
     link/streamworkerwrites.cpp
     link/gaitstreamer.h link/gaitstreamer.cpp
     link/dryrun.h link/dryrun.cpp
+    link/streamrefusal.h link/streamrefusal.cpp
     export/exportoptions.h export/exportoptions.cpp
     export/exportplan.h export/exportplan.cpp
     export/cheader.h export/cheader.cpp

@@ -226,12 +226,68 @@ private Q_SLOTS:
         QCOMPARE(readAll(out), QByteArray("old"));
     }
 
+    void refusesWhatTheStreamRefuses()
+    {
+        // A flagged walk (0.1 s steps of 0.5 m, 0.2 m lift: frames not converged) was exported without a word while
+        // `stream --dry-run` refused it: the same refusal, the same message, exit 2, nothing written; --force exports.
+        const QString flagged = m_dir.filePath(QStringLiteral("flagged.json"));
+        cli({QStringLiteral("gait"), QStringLiteral("--robot"), m_robot, QStringLiteral("--period"),
+             QStringLiteral("0.1"), QStringLiteral("--step-length"), QStringLiteral("0.5"),
+             QStringLiteral("--lift-height"), QStringLiteral("0.2"), QStringLiteral("--out"), flagged});
+        const gs::GaitLoad g = gs::loadGaitJson(flagged);
+        QVERIFY(g.gait && !g.gait->quality.ok());
+        const QString out = m_dir.filePath(QStringLiteral("flagged.h"));
+        const QStringList header{QStringLiteral("export"),   QStringLiteral("--gait"),   flagged,
+                                 QStringLiteral("--format"), QStringLiteral("c-header"), QStringLiteral("--protocol"),
+                                 QStringLiteral("pwm"),      QStringLiteral("--out"),    out};
+        const Run x = cli(header);
+        const Run d = cli({QStringLiteral("stream"), QStringLiteral("--gait"), flagged, QStringLiteral("--protocol"),
+                           QStringLiteral("ssc32"), QStringLiteral("--dry-run")});
+        QCOMPARE(x.code, 2);
+        QCOMPARE(d.code, 2);
+        QVERIFY2(x.err.contains(" is flagged: ") && x.err.contains("--force goes ahead anyway"), x.err.constData());
+        QCOMPARE(x.err, d.err);
+        QVERIFY(!QFileInfo::exists(out));
+        const Run forced = cli(header + QStringList{QStringLiteral("--force")});
+        QVERIFY2(forced.code == 0, forced.err.constData());
+        QVERIFY(QFileInfo::exists(out));
+    }
+
+    void refusesWhatTheLineCannotCarry()
+    {
+        // The Dynamixel sketch plays the walk at DXL_BAUD, dxl2's 57600: a 200 Hz walk of six servos needs 8800
+        // bytes/s, the line carries 5760. The stream refuses it at that rate; so does the export, in its words.
+        const QString robot = m_dir.filePath(QStringLiteral("dxl.json"));
+        QCOMPARE(gs::saveRobotFile(gs::test::dxlXRobot(), robot), QString());
+        const QString fast = m_dir.filePath(QStringLiteral("fast.json"));
+        const Run g =
+            cli({QStringLiteral("gait"), QStringLiteral("--robot"), robot, QStringLiteral("--steps"),
+                 QStringLiteral("1"), QStringLiteral("--rate"), QStringLiteral("200"), QStringLiteral("--out"), fast});
+        QVERIFY2(g.code == 0, g.err.constData());
+        const QString out = m_dir.filePath(QStringLiteral("fast.ino"));
+        const Run x = cli({QStringLiteral("export"), QStringLiteral("--gait"), fast, QStringLiteral("--format"),
+                           QStringLiteral("arduino"), QStringLiteral("--protocol"), QStringLiteral("dxl2"),
+                           QStringLiteral("--out"), out});
+        const Run d = cli({QStringLiteral("stream"), QStringLiteral("--gait"), fast, QStringLiteral("--protocol"),
+                           QStringLiteral("dxl2"), QStringLiteral("--dry-run")});
+        QCOMPARE(x.code, 2);
+        QCOMPARE(d.code, 2);
+        QVERIFY2(x.err.contains("of what 57600 baud carries"), x.err.constData());
+        QCOMPARE(x.err, d.err);
+        QVERIFY(!QFileInfo::exists(out));
+        // A header drives no line of its own: not the stream's bandwidth to judge.
+        const Run h = cli({QStringLiteral("export"), QStringLiteral("--gait"), fast, QStringLiteral("--format"),
+                           QStringLiteral("c-header"), QStringLiteral("--protocol"), QStringLiteral("dxl2"),
+                           QStringLiteral("--out"), m_dir.filePath(QStringLiteral("fast.h"))});
+        QVERIFY2(h.code == 0, h.err.constData());
+    }
+
     void helpAndUsage()
     {
         const Run h = cli({QStringLiteral("export"), QStringLiteral("--help")});
         QCOMPARE(h.code, 0);
-        for (const char* o :
-             {"--gait", "--format", "--protocol", "--robot", "--board", "--pwm-driver", "--loop", "--every", "--out"})
+        for (const char* o : {"--gait", "--format", "--protocol", "--robot", "--board", "--pwm-driver", "--loop",
+                              "--every", "--force", "--out"})
             QVERIFY2(h.out.contains(o), o);
         QVERIFY(cli({QStringLiteral("--help")}).out.contains("export"));
     }

@@ -41,8 +41,11 @@ void addExportOptions(QCommandLineParser& p)
         "Maestro script or a MicroPython module. The values are exactly `stream --dry-run`'s for the same gait, "
         "robot and protocol: a ramp from the home pose to the first frame, the walk --loop times, a ramp to the exit "
         "pose (docs/export.md).\n"
-        "Exit codes: 0 written, 2 bad input (a value outside a servo's range, a walk too large for the board, "
-        "options that do not go together; nothing written)."));
+        "The export refuses what `stream` refuses, with its messages: a flagged gait without --force, a walk the "
+        "sketch's Dynamixel line cannot carry.\n"
+        "Exit codes: 0 written, 2 bad input (a flagged gait without --force, a walk the line cannot carry, a value "
+        "outside a servo's range, a walk too large for the board, options that do not go together; nothing "
+        "written)."));
     p.addPositionalArgument(QStringLiteral("export"), QStringLiteral("The command."));
     p.addOptions({
         {QStringLiteral("gait"), QStringLiteral("Gait file (.json, written by `gaitswarm-cli gait --out`)."),
@@ -71,6 +74,9 @@ void addExportOptions(QCommandLineParser& p)
         {QStringLiteral("every"),
          QStringLiteral("maestro-script: keep every Nth frame, each held N frame periods (default 1)."),
          QStringLiteral("N")},
+        {QStringLiteral("force"),
+         QStringLiteral("Export a flagged gait (frames that did not converge or are unstable: the robot may fall), "
+                        "as `stream --force` streams it.")},
         {QStringLiteral("out"), QStringLiteral("The file to write."), QStringLiteral("FILE")},
     });
 }
@@ -123,6 +129,11 @@ int runExport(const QStringList& arguments)
     r.gaitName = QFileInfo(gaitPath).fileName();
     r.gaitChecksum = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
 
+    // What the stream refuses, the export refuses, with the same message (a flagged gait without --force, a walk the
+    // sketch's Dynamixel line cannot carry): code that plays a walk is no safer than streaming it.
+    const bool force = p.isSet(QStringLiteral("force"));
+    if (const QString e = exportStreamRefusal(*g.gait, robot, r, force, gaitPath); !e.isEmpty())
+        throw BadInput{e};
     const ExportResult x = exportWalk(*g.gait, robot, r);
     if (!x.ok()) {
         // As `stream` does: a calibration problem is the --robot file's when one is given, else the gait file's.

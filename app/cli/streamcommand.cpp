@@ -5,6 +5,7 @@
 #include "link/dryrun.h"
 #include "link/linksafety.h"
 #include "link/servotable.h"
+#include "link/streamrefusal.h"
 
 #include <QCoreApplication>
 #include <QEventLoop>
@@ -124,22 +125,14 @@ int runStream(const QStringList& arguments)
                                .arg(track.poses[k].size())
                                .arg(robotLabel)};
     // A dry run makes the same refusals as the stream (a flagged gait without --force, a gait the baud rate cannot
-    // carry), so that it says what the stream would do.
+    // carry), so that it says what the stream would do; `export` asks the same function.
     const QualityReport& q = g.gait->quality;
-    if (!q.ok() && !p.isSet(QStringLiteral("force")))
-        throw BadInput{QStringLiteral("%1 is flagged: %2 of %3 frames not converged, %4 unstable (the COM leaves the "
-                                      "support polygon: the robot may fall); `simulate` shows it; --force streams it "
-                                      "anyway")
-                           .arg(p.value(QStringLiteral("gait")))
-                           .arg(q.framesNotConverged)
-                           .arg(track.poses.size())
-                           .arg(q.framesUnstable)};
-    {
-        LinkCodec codec(*ServoTable::build(robot, s.protocol).table, s.maestroMultipleTargets);
-        const qint32 baud = s.baud > 0 ? s.baud : protocolDefaultBaud(s.protocol);
-        if (const BandwidthBudget b = LinkSafety::budget(codec, track, o, baud); !b.fits)
-            throw BadInput{QStringLiteral("%1: %2").arg(p.value(QStringLiteral("gait")), b.message)};
-    }
+    const StreamCheck check{p.isSet(QStringLiteral("force")), s.baud > 0 ? s.baud : protocolDefaultBaud(s.protocol),
+                            s.maestroMultipleTargets};
+    if (const QString e = streamRefusal(*g.gait, track, *ServoTable::build(robot, s.protocol).table, o, check,
+                                        p.value(QStringLiteral("gait")));
+        !e.isEmpty())
+        throw BadInput{e};
     if (dry)
         return dumpFrames(s, track, o);
     if (!q.ok())

@@ -6,6 +6,8 @@
 #include "export/exportplan.h"
 #include "export/maestroscript.h"
 #include "export/micropythonmodule.h"
+#include "link/gaitstreamer.h"
+#include "link/streamrefusal.h"
 
 namespace gs {
 
@@ -190,6 +192,24 @@ ExportResult exportWalk(const Gait& gait, const RobotDescription& robot, const E
     if (!e.isEmpty())
         return {{}, e, {}};
     return out;
+}
+
+qint32 exportLineBaud(const ExportRequest& r)
+{
+    const bool dxl = r.protocol == ExportProtocol::Dxl1 || r.protocol == ExportProtocol::Dxl2;
+    return r.format == ExportFormat::Arduino && dxl ? protocolDefaultBaud(linkProtocolOf(r.protocol)) : 0;
+}
+
+QString exportStreamRefusal(const Gait& gait, const RobotDescription& robot, const ExportRequest& r, bool force,
+                            const QString& gaitLabel)
+{
+    const ServoTableBuild b = ServoTable::build(robot, linkProtocolOf(r.protocol));
+    if (!b.table)  // the export refuses the calibration itself, naming the robot's file
+        return QString();
+    PlayOptions o;
+    o.loops = r.loops;
+    return streamRefusal(gait, trackFromGait(gait), *b.table, o, StreamCheck{force, exportLineBaud(r), false},
+                         gaitLabel);
 }
 
 }  // namespace gs

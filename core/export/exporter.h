@@ -23,6 +23,14 @@ struct ExportResult {
 
 ExportResult exportWalk(const Gait& gait, const RobotDescription& robot, const ExportRequest& request);
 
+/// The serial line the exported code plays the walk over, at the rate it writes: the Dynamixel sketch's DXL_BAUD (the
+/// protocol's default, as `stream`'s); 0 when no line carries the frames (pins, a PCA9685, a Maestro script, a header).
+qint32 exportLineBaud(const ExportRequest& request);
+/// What `stream` would refuse of this walk before sending a byte, by the stream's own check (streamRefusal): a
+/// flagged gait without `force`, a walk the export's line cannot carry. Empty when it may be exported.
+QString exportStreamRefusal(const Gait& gait, const RobotDescription& robot, const ExportRequest& request, bool force,
+                            const QString& gaitLabel);
+
 /// The code and data reserve of the arduino sketch beyond its tables, bytes of flash (measured with avr-size on
 /// the built-in walk's sketches, docs/export.md).
 inline constexpr int kSketchCodeReserveBytes = 4096;
