@@ -139,6 +139,30 @@ private Q_SLOTS:
         QVERIFY(x.text.contains("GS_PROGMEM"));
     }
 
+    void rampsObeyTheWalksSpeedRule()
+    {
+        // Servos rated far faster than the walk may move (a URDF's velocity="100" placeholder: 3600 deg/s) ramped
+        // from home to the crouch in two frames; the ramps now obey the walk's own rule (max_joint_speed) too.
+        RobotDescription fast = test::pwmRobot(), capped = fast;
+        const Gait gait = test::builtInWalk(fast);
+        for (size_t i = 0; i < fast.calibration.size(); ++i) {
+            fast.calibration[i].maxSpeed = 3600 * kRadPerDeg;
+            capped.calibration[i].maxSpeed = gait.parameters.maxJointSpeed;
+        }
+        const ExportResult x = exportWalk(gait, fast, header(ExportProtocol::Pwm));
+        const ExportResult y = exportWalk(gait, capped, header(ExportProtocol::Pwm));
+        QVERIFY2(x.ok() && y.ok(), qPrintable(x.error + y.error));
+        const Rows in = test::cArray(x.text, QStringLiteral("gs_ramp_in"));
+        QVERIFY(in.size() > 4);
+        QCOMPARE(in, test::cArray(y.text, QStringLiteral("gs_ramp_in")));
+        QCOMPARE(test::cArray(x.text, QStringLiteral("gs_ramp_out")),
+                 test::cArray(y.text, QStringLiteral("gs_ramp_out")));
+        QString why;
+        QVERIFY2(withinSpeed(in, test::cArray(x.text, QStringLiteral("gs_home"))[0], capped, ExportProtocol::Pwm,
+                             gait.parameters.rate, &why),
+                 qPrintable(why));
+    }
+
     void checksumAndNameInTheComments()
     {
         ExportRequest r = header(ExportProtocol::Dxl1);

@@ -157,17 +157,23 @@ private Q_SLOTS:
     void rampsInFromTheReadPoseWithinMaxSpeed_data()
     {
         QTest::addColumn<int>("protocol");
-        QTest::addRow("dxl2") << int(LinkProtocol::Dxl2);
-        QTest::addRow("dxl1") << int(LinkProtocol::Dxl1);
-        QTest::addRow("maestro") << int(LinkProtocol::Maestro);
+        QTest::addColumn<bool>("walkRule");
+        QTest::addRow("dxl2") << int(LinkProtocol::Dxl2) << false;
+        QTest::addRow("dxl1") << int(LinkProtocol::Dxl1) << false;
+        QTest::addRow("maestro") << int(LinkProtocol::Maestro) << false;
+        // Servos ten times faster than the walk's own rule (the track's max joint speed): the ramp obeys the rule.
+        QTest::addRow("dxl2, the walk's rule") << int(LinkProtocol::Dxl2) << true;
     }
     void rampsInFromTheReadPoseWithinMaxSpeed()
     {
         QFETCH(int, protocol);
+        QFETCH(bool, walkRule);
         const auto p = LinkProtocol(protocol);
         const double vmaxDeg = 120.0;  // deg/s: 1.2 deg a frame at 100 Hz
-        const RobotDescription robot = robotFor(familyOf(p), vmaxDeg);
-        const LinkTrack track = swayTrack(100.0, 10);
+        const RobotDescription robot = robotFor(familyOf(p), walkRule ? 10 * vmaxDeg : vmaxDeg);
+        LinkTrack track = swayTrack(100.0, 10);
+        if (walkRule)
+            track.maxJointSpeed = vmaxDeg * kDeg;
         Eigen::VectorXd read = track.poses.front();
         read[0] += 30 * kDeg;  // left hip 30 deg ahead of the first frame
         read[4] -= 20 * kDeg;  // right knee 20 deg more bent
@@ -205,7 +211,9 @@ private Q_SLOTS:
                                                          : 4 * 2000.0 / 180;
             return d;
         }();
-        for (int k = 1; k < int(frames.size()); ++k)
+        // With the walk's rule the servos may follow the gait's own frames faster: the ramp's are checked.
+        const int checked = walkRule ? std::min(int(frames.size()), r.rampInFrames + 1) : int(frames.size());
+        for (int k = 1; k < checked; ++k)
             for (int j = 0; j < 6; ++j) {
                 const double stepDeg =
                     std::abs(frames[size_t(k)].values[size_t(j)] - frames[size_t(k - 1)].values[size_t(j)]) /

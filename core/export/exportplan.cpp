@@ -100,9 +100,12 @@ ExportPlanBuild buildExportPlan(const Gait& gait, const RobotDescription& robot,
     const Eigen::VectorXd& exit = track.poses.front();
     QString error;
     p.home = wireRows(table, {home}, error);
-    p.rampIn = wireRows(table, rampPoses(table, home, track.poses.front(), track.rateHz, o.rampSpeedScale), error);
+    p.rampIn = wireRows(
+        table, rampPoses(table, home, track.poses.front(), track.rateHz, o.rampSpeedScale, track.maxJointSpeed), error);
     p.frames = wireRows(table, sent, error);
-    p.rampOut = wireRows(table, rampPoses(table, d.frames.back().pose, exit, track.rateHz, o.rampSpeedScale), error);
+    p.rampOut = wireRows(
+        table, rampPoses(table, d.frames.back().pose, exit, track.rateHz, o.rampSpeedScale, track.maxJointSpeed),
+        error);
     p.exitPose = wireRows(table, {exit}, error);
     if (!error.isEmpty())
         return {std::nullopt, error};

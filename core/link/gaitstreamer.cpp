@@ -20,6 +20,7 @@ LinkTrack trackFromGait(const Gait& gait)
 {
     LinkTrack t;
     t.rateHz = gait.parameters.rate;
+    t.maxJointSpeed = gait.parameters.maxJointSpeed;
     t.poses.reserve(gait.frames.size());
     for (const GaitFrame& f : gait.frames)
         t.poses.push_back(f.angles);

@@ -8,6 +8,7 @@
 #include <QMetaType>
 #include <QString>
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct PlayOptions {
 struct LinkTrack {
     double rateHz = 100.0;
     std::vector<Eigen::VectorXd> poses;  ///< radians, the model's joint order
+    /// rad/s: the walk's own speed rule (GaitParameters::maxJointSpeed, trackFromGait). The ramps into and out of the
+    /// walk move no joint faster than this either, nor than its servo's max speed (x PlayOptions::rampSpeedScale).
+    double maxJointSpeed = HUGE_VAL;
 };
 
 enum class LinkState {

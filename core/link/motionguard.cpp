@@ -100,12 +100,12 @@ MotionGuard::Verdict MotionGuard::step(const Eigen::Ref<const Eigen::VectorXd>& 
 }
 
 std::vector<Eigen::VectorXd> rampPoses(const ServoTable& table, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-                                       double rateHz, double speedScale)
+                                       double rateHz, double speedScale, double speedCap)
 {
     double duration = 0.0;  // s: the slowest joint sets it
     const double frameS = commandedMoveS(table.protocol(), 1.0 / rateHz, 1.0 / rateHz);
     for (int j = 0; j < table.dof(); ++j) {
-        const double vmax = speedScale * table.maxSpeed()[j];
+        const double vmax = speedScale * std::min(table.maxSpeed()[j], speedCap);
         if (!std::isfinite(vmax))
             continue;
         const int i = table.channelOfJoint(j);

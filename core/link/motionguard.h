@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <QString>
 
+#include <cmath>
+
 namespace gs {
 
 class MotionGuard {
@@ -41,9 +43,10 @@ private:
 double commandedMoveS(LinkProtocol protocol, double sinceLastS, double periodS);
 
 /// Poses from `from` to `to` (both excluded / included: the last one is `to`) at `rateHz`, so that no joint moves
-/// faster than `speedScale` x its max speed, in wire units after rounding too (so the guard never has to slow a
-/// ramp): a straight line in joint space, every joint arriving together.
+/// faster than `speedScale` x the lesser of its max speed and `speedCap` (rad/s: the walk's own rule,
+/// LinkTrack::maxJointSpeed), in wire units after rounding too (so the guard never has to slow a ramp): a straight
+/// line in joint space, every joint arriving together.
 std::vector<Eigen::VectorXd> rampPoses(const ServoTable& table, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-                                       double rateHz, double speedScale);
+                                       double rateHz, double speedScale, double speedCap = HUGE_VAL);
 
 }  // namespace gs

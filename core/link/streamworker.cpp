@@ -367,7 +367,8 @@ void StreamWorker::startFrom(const Eigen::VectorXd& start, bool wasRead)
     }
     m_report.startPoseRead = wasRead;
     m_report.startPose = start;
-    m_ramp = rampPoses(*m_table, start, m_track.poses.front(), m_track.rateHz, m_options.rampSpeedScale);
+    m_ramp = rampPoses(*m_table, start, m_track.poses.front(), m_track.rateHz, m_options.rampSpeedScale,
+                       m_track.maxJointSpeed);
     m_report.rampInFrames = int(m_ramp.size());
     log(QStringLiteral("ramp in from the %1 pose: %2 frames")
             .arg(wasRead ? QStringLiteral("read") : QStringLiteral("home"))

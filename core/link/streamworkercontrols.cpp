@@ -79,7 +79,8 @@ void StreamWorker::stop()
 void StreamWorker::beginRampOut(Clock::time_point firstDue)
 {
     m_phase = Phase::RampOut;  // phasePeriod() of the ramp, for enterPhase
-    m_ramp = rampPoses(*m_table, m_safety->last(), m_exitPose, m_track.rateHz, m_options.rampSpeedScale);
+    m_ramp = rampPoses(*m_table, m_safety->last(), m_exitPose, m_track.rateHz, m_options.rampSpeedScale,
+                       m_track.maxJointSpeed);
     if (m_ramp.empty())
         m_ramp.push_back(m_exitPose);  // one frame at the exit pose: the ramp's end is always sent
     enterPhase(Phase::RampOut, firstDue);
