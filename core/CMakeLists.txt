@@ -76,6 +76,7 @@ qt_add_library(gaitswarm_core STATIC
     export/exporter.h export/exporter.cpp
     io/robotfile.h io/robotfile.cpp
     io/projectfile.h io/projectfile.cpp
+    io/projectsizing.h io/projectsizing.cpp
     io/gaitfile.h io/gaitfile.cpp
     io/fieldjson.h
     jobs/joblane.h jobs/joblane.cpp jobs/revision.h

@@ -598,8 +598,15 @@ private Q_SLOTS:
             << QByteArray("{\"format\":\"gaitswarm-project\",\"version\":1,\"robot\":\"default\",\"pso\":{\"topology\":"
                           "\"\\u001b[2J\\r\\u0007\"}}")
             << "pso.topology = \"\\u001b[2J\\u000d\\u0007\": expected one of";
-        QTest::addRow("a robot too short for the built-in project's COM height names the robot file")
-            << QStringList{g, QStringLiteral("--robot"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
+        // (Without --com-height the built-in walk is sized to the robot: docs/project-file.md.)
+        QTest::addRow("a robot too short for the COM height given names the robot file")
+            << QStringList{g,
+                           QStringLiteral("--robot"),
+                           QStringLiteral("@D@/f.json"),
+                           QStringLiteral("--com-height"),
+                           QStringLiteral("0.145"),
+                           QStringLiteral("--out"),
+                           out}
             << QByteArray(m_robot).replace("\"length\": 0.075", "\"length\": 0.04")
             << "the built-in project: gait.com_height = ";
     }

@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 namespace {
 
 const QString kDir = QStringLiteral(GAITSWARM_TEST_DATA "/urdf/");
@@ -37,6 +39,7 @@ private Q_SLOTS:
     void printsJson();
     void aFailedWriteIsNotReportedImported();
     void findsMeshesThroughThePackagePath();
+    void aFullSizeRobotGetsAWalkSizedToIt();
     void refusesAndWritesNothing_data();
     void refusesAndWritesNothing();
 };
@@ -107,6 +110,38 @@ void TestUrdfCli::findsMeshesThroughThePackagePath()
     QVERIFY2(found.exitCode == 0, qPrintable(found.err));
     QVERIFY(!found.out.contains("Warning:"));
     QVERIFY(found.out.contains("toe 0.0800 m (collision geometry)"));
+}
+
+void TestUrdfCli::aFullSizeRobotGetsAWalkSizedToIt()
+{
+    // The built-in walk (0.04 m steps, COM at 0.145 m) on a 59 kg robot with 0.92 m legs converged on no frame; a
+    // project that starts from the robot has its settings scaled by dynamic similarity (docs/project-file.md).
+    QTemporaryDir dir;
+    const QString robot = dir.filePath("fullsize.json"), project = dir.filePath("p.json");
+    QCOMPARE(cli({"import-urdf", kDir + "fullsize.urdf", "--out", robot}).exitCode, 0);
+    const Run g = cli({"gait", "--robot", robot, "--steps", "1", "--out", dir.filePath("w.json"), "--save-project",
+                       project, "--json"});
+    QVERIFY2(g.exitCode == 0 || g.exitCode == 1, qPrintable(g.err));
+    const QJsonObject q = QJsonDocument::fromJson(g.out.toUtf8()).object();
+    QVERIFY2(q.value("sized").toString().contains("leg length 0.92 m against the built-in robot's 0.183 m, lengths x "
+                                                  "5.027, times x 2.242"),
+             qPrintable(g.out));
+    QVERIFY2(q.value("frames_not_converged").toInt() < q.value("frames").toInt() / 2, qPrintable(g.out));
+    QFile f(project);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject gait = QJsonDocument::fromJson(f.readAll()).object().value("gait").toObject();
+    const double l = 0.92 / 0.183;
+    QVERIFY(std::abs(gait.value("step_length").toDouble() - 0.04 * l) < 1e-9);
+    QVERIFY(std::abs(gait.value("com_height").toDouble() - 0.145 * l) < 1e-9);
+    QVERIFY(std::abs(gait.value("period").toDouble() - 0.8 * std::sqrt(l)) < 1e-9);
+    // An option given wins over the sized value.
+    const Run given = cli({"gait", "--robot", robot, "--steps", "1", "--step-length", "0.1", "--out",
+                           dir.filePath("v.json"), "--save-project", project});
+    QVERIFY2(given.exitCode == 0 || given.exitCode == 1, qPrintable(given.err));
+    f.close();
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(QJsonDocument::fromJson(f.readAll()).object().value("gait").toObject().value("step_length").toDouble(),
+             0.1);
 }
 
 void TestUrdfCli::refusesAndWritesNothing_data()

@@ -28,9 +28,9 @@ void addGaitOptions(QCommandLineParser& p)
     addFieldOptions(p, gaitFields(), defaultProject().gait, QStringLiteral("gait"));
 }
 
-Project projectFrom(const QCommandLineParser& p)
+Project projectFrom(const QCommandLineParser& p, QString* sizedNote = nullptr)
 {
-    Project pr = projectOptionFrom(p);
+    Project pr = projectOptionFrom(p, sizedNote);
     applyFieldOptions(p, gaitFields(), pr.gait);
     pr.gait.ik = ikSettingsFrom(p, pr.gait.ik);
     checkGaitFor(p, pr.gait, pr.robot);
@@ -153,7 +153,8 @@ int runGait(const QStringList& arguments)
         outputs.push_back({QStringLiteral("--save-project"), p.value(QStringLiteral("save-project"))});
     if (const QString e = checkOutputs(inputs, outputs); !e.isEmpty())
         throw BadInput{e};
-    const Project pr = projectFrom(p);
+    QString sized;
+    const Project pr = projectFrom(p, &sized);
     checkWorkBound(pr);
     Generated generated = generateInterruptible(pr);
     if (!generated.gait) {
@@ -175,8 +176,12 @@ int runGait(const QStringList& arguments)
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject j = qualityToJson(g.quality);
         j.insert(QStringLiteral("file"), out);
+        if (!sized.isEmpty())
+            j.insert(QStringLiteral("sized"), sized);
         o << QJsonDocument(j).toJson(QJsonDocument::Compact) << '\n';
     } else {
+        if (!sized.isEmpty())
+            o << "sized       " << sized << " (options given override them)\n";
         o << gaitReportText(g) << "written     " << out
           << (suffix == QLatin1String("csv") ? QStringLiteral(" and %1.quality.json").arg(out) : QString()) << '\n';
         if (p.isSet(QStringLiteral("save-project")))

@@ -1,6 +1,7 @@
 #include "cli/projectoptions.h"
 
 #include "cli/clioptions.h"
+#include "io/projectsizing.h"
 
 namespace gs::cli {
 
@@ -11,17 +12,22 @@ void addProjectOption(QCommandLineParser& p)
                  QStringLiteral("FILE")});
 }
 
-Project projectOptionFrom(const QCommandLineParser& p)
+Project projectOptionFrom(const QCommandLineParser& p, QString* sizedNote)
 {
-    Project pr;
-    if (p.isSet(QStringLiteral("project"))) {
-        const ProjectLoad l = loadProjectFile(p.value(QStringLiteral("project")));
-        if (!l.project)
-            throw BadInput{l.error};
-        pr = *l.project;
-    } else {
-        pr = defaultProject();
+    if (!p.isSet(QStringLiteral("project"))) {
+        if (!p.isSet(QStringLiteral("robot")))
+            return defaultProject();
+        // A project that starts from a robot: the built-in walk sized to it (a 0.3 m robot's walk does not fit a
+        // full-size one).
+        SizedProject s = projectSizedTo(robotFrom(p));
+        if (sizedNote)
+            *sizedNote = s.note;
+        return s.project;
     }
+    const ProjectLoad l = loadProjectFile(p.value(QStringLiteral("project")));
+    if (!l.project)
+        throw BadInput{l.error};
+    Project pr = *l.project;
     if (p.isSet(QStringLiteral("robot")))
         pr.robot = robotFrom(p);
     return pr;

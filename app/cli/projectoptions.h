@@ -10,8 +10,10 @@ namespace gs::cli {
 
 /// Adds --project FILE.
 void addProjectOption(QCommandLineParser& p);
-/// The project of --project (or the built-in one) with the robot of --robot, unchecked.
-Project projectOptionFrom(const QCommandLineParser& p);
+/// The project of --project (or the built-in one) with the robot of --robot, unchecked. A project that starts from
+/// the --robot (no --project) has the built-in walk's settings sized to it (io/projectsizing.h); `sizedNote` then
+/// says how.
+Project projectOptionFrom(const QCommandLineParser& p, QString* sizedNote = nullptr);
 /// BadInput naming the --robot file, the project or the option for every problem of `gait` on `robot`.
 void checkGaitFor(const QCommandLineParser& p, const GaitParameters& gait, const RobotDescription& robot);
 
