@@ -211,8 +211,14 @@ private Q_SLOTS:
                                                          : 4 * 2000.0 / 180;
             return d;
         }();
-        // With the walk's rule the servos may follow the gait's own frames faster: the ramp's are checked.
-        const int checked = walkRule ? std::min(int(frames.size()), r.rampInFrames + 1) : int(frames.size());
+        // With the walk's rule the servos may follow the gait's own frames faster: the ramp's are checked, up to the
+        // first frame at the gait's first pose (found by its values: a loaded machine skips frames).
+        int checked = int(frames.size());
+        for (int k = 0; walkRule && k < int(frames.size()); ++k)
+            if (sameValues(frames[size_t(k)].values, expectedWire(robot, p, track.poses.front()), 0.0)) {
+                checked = k + 1;
+                break;
+            }
         for (int k = 1; k < checked; ++k)
             for (int j = 0; j < 6; ++j) {
                 const double stepDeg =
