@@ -76,6 +76,7 @@ gaitswarm_core_folder(io USES base gait ik kinematics pso SOURCES
     io/gaitcheck.h io/gaitcheck.cpp
     io/robotfile.h io/robotfile.cpp
     io/projectfile.h io/projectfile.cpp
+    io/projectsizing.h io/projectsizing.cpp
     io/gaitfile.h io/gaitfile.cpp
     io/fieldjson.h)
 gaitswarm_core_folder(link USES base gait kinematics LIBS PUBLIC Qt6::SerialPort SOURCES
@@ -98,7 +99,8 @@ gaitswarm_core_folder(link USES base gait kinematics LIBS PUBLIC Qt6::SerialPort
     link/streamworker.h link/streamworker.cpp link/streamworkercontrols.cpp link/streamworkerreads.cpp
     link/streamworkerwrites.cpp
     link/gaitstreamer.h link/gaitstreamer.cpp
-    link/dryrun.h link/dryrun.cpp)
+    link/dryrun.h link/dryrun.cpp
+    link/streamrefusal.h link/streamrefusal.cpp)
 gaitswarm_core_folder(export USES base gait link SOURCES
     export/codetext.h export/codetext.cpp
     export/exportoptions.h export/exportoptions.cpp

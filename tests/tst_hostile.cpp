@@ -617,8 +617,15 @@ private Q_SLOTS:
             << QStringList{QStringLiteral("import-urdf"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"),
                            QStringLiteral("@D@/o.json")}
             << urdfRobotNamed("kit&#10;#error x") << "@D@/f.json: <robot name=\"kit\\n#error x\">: a name is printable";
-        QTest::addRow("a robot too short for the built-in project's COM height names the robot file")
-            << QStringList{g, QStringLiteral("--robot"), QStringLiteral("@D@/f.json"), QStringLiteral("--out"), out}
+        // (Without --com-height the built-in walk is sized to the robot: docs/project-file.md.)
+        QTest::addRow("a robot too short for the COM height given names the robot file")
+            << QStringList{g,
+                           QStringLiteral("--robot"),
+                           QStringLiteral("@D@/f.json"),
+                           QStringLiteral("--com-height"),
+                           QStringLiteral("0.145"),
+                           QStringLiteral("--out"),
+                           out}
             << QByteArray(m_robot).replace("\"length\": 0.075", "\"length\": 0.04")
             << "the built-in project: gait.com_height = ";
     }

@@ -390,8 +390,8 @@ void TestUrdf::refusals_data()
     QTest::addColumn<QString>("message");
     QTest::addRow("xacro") << "robot.urdf.xacro"
                            << ""
-                           << "robot.urdf.xacro: a xacro file (it contains \"xacro:\"): expand it first: `xacro "
-                              "robot.urdf.xacro > robot.urdf`";
+                           << "robot.urdf.xacro: a xacro file (the element <xacro:property> at line 4): expand it "
+                              "first: `xacro robot.urdf.xacro > robot.urdf`";
     QTest::addRow("malformed XML") << "broken.urdf"
                                    << ""
                                    << "broken.urdf: not a URDF robot urdfdom can read: Error reading end tag.; "
@@ -490,24 +490,27 @@ void TestUrdf::hostileNumbersAreRefused()
 
 void TestUrdf::servoLimitsAreMovedIntoTheRobotFileRange()
 {
-    // Placeholders real exporters write: velocity 100 rad/s (5730 deg/s), a full-size robot's 300 N m; and a
-    // ten-times-too-small effort. The robot file takes [1, 3600] deg/s and [0.01, 100] N m.
+    // Placeholders real exporters write: velocity 100 rad/s (5730 deg/s), effort 3000 N m; and a ten-times-too-small
+    // effort. The robot file takes [1, 3600] deg/s and [0.01, 1000] N m (a full-size robot's 300 N m fit).
     QTemporaryDir dir;
     const QString path = dir.filePath("t.urdf");
-    QVERIFY(writePlanar6With(R"(effort="2.5" velocity="5.0")", R"(effort="300" velocity="100")", path, 1));
+    QVERIFY(writePlanar6With(R"(effort="2.5" velocity="5.0")", R"(effort="3000" velocity="100")", path, 1));
     QVERIFY(writePlanar6With(R"(effort="1.5" velocity="6.0")", R"(effort="0.001" velocity="6.0")", path, 1, path));
     const UrdfImport r = importUrdf(path, {});
     QVERIFY2(r.robot, qPrintable(r.refusal));
     const ServoCalibration& hip = r.robot->calibration[0];
     QCOMPARE(hip.maxSpeed, 3600.0 * kHalfTurn / 180.0);
-    QCOMPARE(hip.stallTorque, 100.0);
+    QCOMPARE(hip.stallTorque, 1000.0);
     QCOMPARE(r.robot->calibration[2].stallTorque, 0.01);
     QCOMPARE(r.robot->calibration[3].stallTorque, 2.5);  // the right hip, as written
     QVERIFY2(r.warnings.contains(R"(joint "l_hip": <limit velocity="100"> is 5729.58 deg/s, outside what a robot file )"
-                                 R"(takes [1, 3600] deg/s: 3600 deg/s used)"),
+                                 R"(takes [1, 3600] deg/s: 3600 deg/s used; the stream slows every step faster than )"
+                                 R"(that: the servo is slower than the URDF says)"),
              qPrintable(r.warnings.join('\n')));
-    QVERIFY(r.warnings.contains(R"(joint "l_ankle": <limit effort="0.001"> is 0.001 N m, outside what a robot file )"
-                                R"(takes [0.01, 100] N m: 0.01 N m used)"));
+    QVERIFY(
+        r.warnings.contains(R"(joint "l_ankle": <limit effort="0.001"> is 0.001 N m, outside what a robot file )"
+                            R"(takes [0.01, 1000] N m: 0.01 N m used; the simulation and the torque check take the )"
+                            R"(servo as stronger than the URDF says)"));
     QCOMPARE(saveRobotFile(*r.robot, dir.filePath("t.json")), QString());
     QVERIFY(loadRobotFile(dir.filePath("t.json")).robot);
 }
@@ -542,16 +545,15 @@ void TestUrdf::mapOverridesTheDetection()
     QCOMPARE(r.projection.joints[1].urdfJoint, QStringLiteral("l_knee"));
     QVERIFY(r.projection.joints[1].why.startsWith(QStringLiteral("--map")));
     QVERIFY(r.projection.joints[0].why.contains(QStringLiteral("0.0 degrees from the lateral axis")));
-    // A full map tells the sides: swapped, the legs swap.
+    // The feet tell the sides: a full map with the sides swapped would turn the robot round, and is refused.
     UrdfImportOptions swapped;
     const QStringList names = {"r_hip", "r_knee", "r_ankle", "l_hip", "l_knee", "l_ankle"};
     for (int i = 0; i < 6; ++i)
         swapped.map.insert(QLatin1String(kBipedJointNames[size_t(i)]), names[i]);
-    const UrdfImport s = imported("planar6.urdf", swapped);
-    QVERIFY(s.robot);
-    QCOMPARE(s.projection.joints[0].urdfJoint, QStringLiteral("r_hip"));
-    QCOMPARE(s.legs->sidesFrom, QStringLiteral("--map"));
-    QCOMPARE(s.projection.joints[0].sign, 1);  // seen from the swapped sides, +y points right
+    const UrdfImport s = importUrdf(kDir + "planar6.urdf", swapped);
+    QVERIFY(!s.robot);
+    QVERIFY2(s.refusal.contains(R"(--map left_hip=r_hip: joint "r_hip" is not on the left leg)"),
+             qPrintable(s.refusal));
 }
 
 void TestUrdf::legChoice()

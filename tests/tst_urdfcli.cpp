@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 namespace {
 
 const QString kDir = QStringLiteral(GAITSWARM_TEST_DATA "/urdf/");
@@ -37,6 +39,7 @@ private Q_SLOTS:
     void printsJson();
     void aFailedWriteIsNotReportedImported();
     void findsMeshesThroughThePackagePath();
+    void aFullSizeRobotGetsAWalkSizedToIt();
     void refusesAndWritesNothing_data();
     void refusesAndWritesNothing();
 };
@@ -73,7 +76,9 @@ void TestUrdfCli::printsJson()
     QCOMPARE(o.value("joints").toArray().at(0).toObject().value("urdf_joint").toString(), QStringLiteral("l_hip"));
     QVERIFY(o.value("joints").toArray().at(0).toObject().value("why").toString().startsWith("--map"));
     QCOMPARE(o.value("lengths_m").toObject().value("thigh").toDouble(), 0.1);
-    QCOMPARE(o.value("sides_from").toString(), QStringLiteral("--map"));
+    // The feet tell the sides (a --map decides only what they cannot: a swapped side is refused).
+    QCOMPARE(o.value("sides_from").toString(),
+             QStringLiteral("the feet reach farther forward than back, and up x forward points left"));
 }
 
 void TestUrdfCli::aFailedWriteIsNotReportedImported()
@@ -107,6 +112,38 @@ void TestUrdfCli::findsMeshesThroughThePackagePath()
     QVERIFY(found.out.contains("toe 0.0800 m (collision geometry)"));
 }
 
+void TestUrdfCli::aFullSizeRobotGetsAWalkSizedToIt()
+{
+    // The built-in walk (0.04 m steps, COM at 0.145 m) on a 59 kg robot with 0.92 m legs converged on no frame; a
+    // project that starts from the robot has its settings scaled by dynamic similarity (docs/project-file.md).
+    QTemporaryDir dir;
+    const QString robot = dir.filePath("fullsize.json"), project = dir.filePath("p.json");
+    QCOMPARE(cli({"import-urdf", kDir + "fullsize.urdf", "--out", robot}).exitCode, 0);
+    const Run g = cli({"gait", "--robot", robot, "--steps", "1", "--out", dir.filePath("w.json"), "--save-project",
+                       project, "--json"});
+    QVERIFY2(g.exitCode == 0 || g.exitCode == 1, qPrintable(g.err));
+    const QJsonObject q = QJsonDocument::fromJson(g.out.toUtf8()).object();
+    QVERIFY2(q.value("sized").toString().contains("leg length 0.92 m against the built-in robot's 0.183 m, lengths x "
+                                                  "5.027, times x 2.242"),
+             qPrintable(g.out));
+    QVERIFY2(q.value("frames_not_converged").toInt() < q.value("frames").toInt() / 2, qPrintable(g.out));
+    QFile f(project);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject gait = QJsonDocument::fromJson(f.readAll()).object().value("gait").toObject();
+    const double l = 0.92 / 0.183;
+    QVERIFY(std::abs(gait.value("step_length").toDouble() - 0.04 * l) < 1e-9);
+    QVERIFY(std::abs(gait.value("com_height").toDouble() - 0.145 * l) < 1e-9);
+    QVERIFY(std::abs(gait.value("period").toDouble() - 0.8 * std::sqrt(l)) < 1e-9);
+    // An option given wins over the sized value.
+    const Run given = cli({"gait", "--robot", robot, "--steps", "1", "--step-length", "0.1", "--out",
+                           dir.filePath("v.json"), "--save-project", project});
+    QVERIFY2(given.exitCode == 0 || given.exitCode == 1, qPrintable(given.err));
+    f.close();
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(QJsonDocument::fromJson(f.readAll()).object().value("gait").toObject().value("step_length").toDouble(),
+             0.1);
+}
+
 void TestUrdfCli::refusesAndWritesNothing_data()
 {
     QTest::addColumn<QStringList>("args");
@@ -119,6 +156,9 @@ void TestUrdfCli::refusesAndWritesNothing_data()
                                << "--leg middle: must be left or right";
     QTest::addRow("bad --map") << QStringList{kDir + "planar6.urdf", "--map", "left_hip"}
                                << "--map left_hip: \"left_hip\" is not GAITSWARM_JOINT=URDF_JOINT";
+    QTest::addRow("--map of the other side") << QStringList{kDir + "planar6.urdf", "--map", "left_knee=r_knee"}
+                                             << "joint \"r_knee\" is not on the left leg from \"pelvis\" to "
+                                                "\"l_foot\" but on the right leg";
     QTest::addRow("missing file") << QStringList{kDir + "nothere.urdf"} << "nothere.urdf: cannot read";
 }
 

@@ -16,9 +16,10 @@ namespace {
 
 QString deg(double rad) { return QString::number(radToDeg(rad), 'g', 6); }
 
-/// Every collision mesh bounded where it can be; a foot's mesh that cannot is said in `warnings`.
+/// Every collision mesh bounded where it can be: what could not be in `problems`, a file found by another case in
+/// `notes` (both by the URDF's filename).
 MeshBoxes boundMeshes(const UrdfDescription& d, const QString& dir, const QStringList& packagePaths,
-                      QMap<QString, QString>& problems)
+                      QMap<QString, QString>& problems, QMap<QString, QString>& notes)
 {
     MeshBoxes boxes(d.links.size());
     for (size_t l = 0; l < d.links.size(); ++l)
@@ -31,27 +32,58 @@ MeshBoxes boundMeshes(const UrdfDescription& d, const QString& dir, const QStrin
             boxes[l].push_back(b.box);
             if (!b.box)
                 problems.insert(s.meshFile, b.problem);
+            if (!b.note.isEmpty())
+                notes.insert(s.meshFile, b.note);
         }
     return boxes;
 }
 
+/// What a value moved into the robot file's range does to the imported robot.
+QString movedEffect(RobotNumber kind, bool raised)
+{
+    if (kind == RobotNumber::StallTorque)
+        return raised ? QStringLiteral("the simulation and the torque check take the servo as stronger than the URDF "
+                                       "says")
+                      : QStringLiteral("the simulation saturates the servo there and the torque check flags the "
+                                       "frames above it: the servo is weaker than the URDF says");
+    return raised ? QStringLiteral("the stream may command steps faster than the URDF's joint can turn")
+                  : QStringLiteral("the stream slows every step faster than that: the servo is slower than the URDF "
+                                   "says");
+}
+
 /// `value` (internal units) moved into the robot file's range for `kind`, with a warning naming the URDF joint when
-/// it had to be: a placeholder such as velocity="100" (rad/s) must not make the whole import fail.
+/// it had to be and what that does: a placeholder such as velocity="100" (rad/s) must not make the whole import fail.
 double inFileRange(RobotNumber kind, double value, const QString& joint, const char* attribute, QStringList& warnings)
 {
     const FieldInfo& f = robotNumber(kind);
     const double v = std::clamp(value, f.min * f.scale, f.max * f.scale);
     if (v != value)
         warnings << QStringLiteral("joint \"%1\": <limit %2=\"%3\"> is %4 %5, outside what a robot file takes [%6, %7] "
-                                   "%5: %8 %5 used")
+                                   "%5: %8 %5 used; %9")
                         .arg(joint, QLatin1String(attribute))
                         .arg(value, 0, 'g', 6)
                         .arg(value / f.scale, 0, 'g', 6)
                         .arg(QLatin1String(f.unit))
                         .arg(f.min)
                         .arg(f.max)
-                        .arg(v / f.scale, 0, 'g', 6);
+                        .arg(v / f.scale, 0, 'g', 6)
+                        .arg(movedEffect(kind, v > value));
     return v;
+}
+
+/// The defaults a pitch joint takes when its <limit effort velocity> is 0 (urdfdom reads a missing attribute as 0).
+void sayDefaults(const ImportedJoint& j, const ServoCalibration& c, QStringList& warnings)
+{
+    QStringList taken;
+    if (!(j.effort > 0.0))
+        taken << QStringLiteral("stall_torque_nm %1 for effort=\"%2\"").arg(c.stallTorque).arg(j.effort);
+    if (!(j.velocity > 0.0))
+        taken << QStringLiteral("max_speed_deg_s %1 for velocity=\"%2\"").arg(radToDeg(c.maxSpeed)).arg(j.velocity);
+    if (!taken.isEmpty())
+        warnings << QStringLiteral("joint \"%1\": <limit> gives no effort or velocity (0, or not written): the robot "
+                                   "file's defaults taken: %2; set the servo's own in the robot file, the simulation "
+                                   "and the stream use them")
+                        .arg(j.urdfJoint, taken.join(QStringLiteral(", ")));
 }
 
 std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStringList& warnings)
@@ -80,6 +112,7 @@ std::vector<ServoCalibration> calibrationFor(const SagittalProjection& p, QStrin
             c.maxSpeed = inFileRange(RobotNumber::MaxSpeed, j.velocity, j.urdfJoint, "velocity", warnings);
         if (j.effort > 0.0)
             c.stallTorque = inFileRange(RobotNumber::StallTorque, j.effort, j.urdfJoint, "effort", warnings);
+        sayDefaults(j, c, warnings);
         out.push_back(c);
     }
     return out;
@@ -129,11 +162,13 @@ QString sourceText(const UrdfImport& r, const UrdfImportOptions& o)
     parts << QStringLiteral("masses: %1 kg in %2 links, every one on the segment it rides on, both legs' mean")
                  .arg(p.urdfMass)
                  .arg(p.lumped.size());
-    parts << QStringLiteral("dropped: lateral offsets up to %1 mm, COM offsets across a segment up to %2 mm")
+    parts << QStringLiteral("dropped: lateral offsets up to %1 mm, COM offsets across a segment up to %2 mm (the "
+                            "whole-body COM moves %3 mm forward at the zero pose)")
                  .arg(1e3 * std::max({p.legs[0].thighLateral, p.legs[0].shankLateral, p.legs[1].thighLateral,
                                       p.legs[1].shankLateral}),
                       0, 'f', 1)
-                 .arg(1e3 * p.droppedComOffset, 0, 'f', 1);
+                 .arg(1e3 * p.droppedComOffset, 0, 'f', 1)
+                 .arg(1e3 * p.comShift, 0, 'f', 1);
     parts << QStringLiteral("calibration: servo ids 1-6 in joint order, dxl_x, centre at the URDF's zero (set your "
                             "own ids and offsets); max_speed_deg_s and stall_torque_nm from <limit velocity effort>");
     for (const QString& w : r.warnings)
@@ -151,18 +186,39 @@ void listFrozen(UrdfImport& r)
                                  side == 0 ? QStringLiteral("left") : QStringLiteral("right"));
 }
 
-/// Empty unless a pitch joint's <limit> has lower above upper (urdfdom takes it as written).
+/// Empty unless a pitch joint's <limit> has lower above upper (urdfdom takes it as written) or equal to it (the
+/// joint cannot move: a walk on it converges on no frame).
 QString reversedLimit(const UrdfDescription& d, const LegStructure& legs)
 {
     for (const UrdfLeg& leg : legs.legs)
         for (const int j : leg.pitch) {
             const UrdfJoint& u = d.joints[size_t(j)];
-            if (u.lower > u.upper)
-                return QStringLiteral("joint \"%1\": <limit lower=\"%2\" upper=\"%3\">: lower is above upper (rad)")
+            if (u.lower >= u.upper)
+                return QStringLiteral("joint \"%1\": <limit lower=\"%2\" upper=\"%3\">: %4 (rad)")
                     .arg(u.name)
                     .arg(u.lower)
-                    .arg(u.upper);
+                    .arg(u.upper)
+                    .arg(u.lower > u.upper ? QStringLiteral("lower is above upper")
+                                           : QStringLiteral("lower equals upper, the joint cannot move: give its "
+                                                            "range, or make it a fixed joint if it is one"));
         }
+    return QString();
+}
+
+/// Empty unless a moving joint of a leg follows another (<mimic>): GaitSwarm drives its pitch joints on their own
+/// and holds the others at 0, which would break the coupling silently.
+QString mimicInLeg(const UrdfDescription& d, const LegStructure& legs)
+{
+    for (int side = 0; side < 2; ++side) {
+        std::vector<int> joints = legs.legs[side].frozen;
+        joints.insert(joints.end(), legs.legs[side].pitch.begin(), legs.legs[side].pitch.end());
+        for (const int j : joints)
+            if (const UrdfJoint& u = d.joints[size_t(j)]; !u.mimics.isEmpty())
+                return QStringLiteral("joint \"%1\" of the %2 leg: <mimic joint=\"%3\">: it follows \"%3\", and "
+                                      "GaitSwarm moves each leg joint on its own (or holds it at 0); remove the "
+                                      "<mimic>, or make the joint fixed")
+                    .arg(u.name, side == 0 ? QStringLiteral("left") : QStringLiteral("right"), u.mimics);
+    }
     return QString();
 }
 
@@ -187,20 +243,23 @@ UrdfImport importUrdf(const UrdfDescription& urdf, const QString& urdfDir, const
     }
     if (!(mass > 0.0))
         return refuse(QStringLiteral("no link has a mass (no <inertial><mass> anywhere): GaitSwarm needs the masses"));
-    QMap<QString, QString> meshProblems;
-    const MeshBoxes boxes = boundMeshes(urdf, urdfDir, options.packagePaths, meshProblems);
+    QMap<QString, QString> meshProblems, meshNotes;
+    const MeshBoxes boxes = boundMeshes(urdf, urdfDir, options.packagePaths, meshProblems, meshNotes);
     const LegDetection found = detectLegs(urdf, boxes, options.map);
     if (!found.legs)
         return refuse(found.refusal);
     r.legs = found.legs;
     if (const QString e = reversedLimit(urdf, *r.legs); !e.isEmpty())
         return refuse(e);
+    if (const QString e = mimicInLeg(urdf, *r.legs); !e.isEmpty())
+        return refuse(e);
     listFrozen(r);
     r.projection = projectSagittal(urdf, boxes, *r.legs, options.leg);
-    if (!r.projection.refusal.isEmpty())
-        return refuse(r.projection.refusal);
-    for (auto it = meshProblems.begin(); it != meshProblems.end(); ++it)
-        r.warnings << it.value();
+    if (!r.projection.refusal.isEmpty())  // with the meshes not found or not read: which file, where it was looked for
+        return refuse(meshProblems.isEmpty() ? r.projection.refusal
+                                             : r.projection.refusal + QStringLiteral("; ") +
+                                                   QStringList(meshProblems.values()).join(QStringLiteral("; ")));
+    r.warnings << meshNotes.values() << meshProblems.values();
     r.warnings << r.projection.warnings;
     narrowToOneTurn(r.projection.biped, r.warnings);
     RobotDescription robot;
