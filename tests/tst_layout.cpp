@@ -1,6 +1,7 @@
 // The window at laptop and desktop sizes (offscreen): a layout per mode, the robot view's share of the height, no
-// tab label elided, the walk's plot panels at their least height, reports as tables with the verdict first, nothing
-// of one mode drawn in the other, the joint table showing the chain's joints, View > Reset layout.
+// tab label elided, every tab switched by a click after a first start, the walk's plot panels at their least
+// height, reports as tables with the verdict first, nothing of one mode drawn in the other, the joint table showing
+// the chain's joints, View > Reset layout.
 
 #include "gaitplots.h"
 #include "jointlimitsmodel.h"
@@ -15,6 +16,7 @@
 #include <QElapsedTimer>
 #include <QScreen>
 #include <QScrollBar>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QTabBar>
 #include <QTest>
@@ -130,6 +132,54 @@ private Q_SLOTS:
             if (plots->isPanelVisible(GaitPlots::Panel(p)))
                 QVERIFY2(plots->axisRect(GaitPlots::Panel(p))->rect().height() >= GaitPlots::kMinPanelHeight,
                          qPrintable(QString::number(plots->axisRect(GaitPlots::Panel(p))->rect().height())));
+    }
+
+    /// A first start at a laptop's size (no saved settings), then Ctrl+2: a click on each tab of each dock tab bar,
+    /// sent to the window where a person clicks (so whatever lies over the bar would take it), raises that tab's
+    /// dock.
+    void aClickOnEachTabShowsItsDock()
+    {
+        QSettings(QStringLiteral("GaitSwarm"), QStringLiteral("GaitSwarm")).clear();  // a first start
+        MainWindow w;
+        w.resize(1366, 768);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        QTest::keyClick(&w, Qt::Key_2, Qt::ControlModifier);
+        QCOMPARE(doc.model->mode(), DesignMode::Gait);
+        QVERIFY(settle(doc));
+        letLayoutSettle();
+        for (QTabBar* bar : w.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))  // nothing of a dissolved group
+            QVERIFY2(bar->isHidden() || bar->count() > 0,
+                     qPrintable(QStringLiteral("an empty tab bar shown at %1,%2 %3x%4")
+                                    .arg(bar->x())
+                                    .arg(bar->y())
+                                    .arg(bar->width())
+                                    .arg(bar->height())));
+        int clicks = 0;
+        for (QTabBar* bar : w.findChildren<QTabBar*>()) {
+            if (!bar->isVisible() || bar->parentWidget() != &w)
+                continue;  // the docks' tab bars are the window's own children
+            for (int i : {1, 2, 3, 0}) {
+                if (i >= bar->count())
+                    continue;
+                QDockWidget* dock = nullptr;
+                for (QDockWidget* d : w.findChildren<QDockWidget*>())
+                    if (d->windowTitle() == bar->tabText(i))
+                        dock = d;
+                QVERIFY2(dock, qPrintable(bar->tabText(i)));
+                const QPoint at = bar->mapTo(&w, bar->tabRect(i).center());
+                QVERIFY2(w.childAt(at) == bar, qPrintable(QStringLiteral("\"%1\" covered by %2")
+                                                              .arg(bar->tabText(i))
+                                                              .arg(w.childAt(at)->metaObject()->className())));
+                QTest::mouseClick(w.windowHandle(), Qt::LeftButton, {}, at);
+                QTRY_COMPARE(bar->currentIndex(), i);
+                QTRY_VERIFY2(dock->widget()->isVisible(), qPrintable(bar->tabText(i)));
+                ++clicks;
+            }
+        }
+        QCOMPARE(clicks, 8);  // four tabs left, four right
     }
 
     void theFirstWindowFitsTheScreen()

@@ -78,6 +78,7 @@ public:
 protected:
     void closeEvent(QCloseEvent*) override;
     void showEvent(QShowEvent*) override;
+    bool event(QEvent* e) override;
     void dragEnterEvent(QDragEnterEvent*) override;
     void dropEvent(QDropEvent*) override;
 
@@ -96,6 +97,8 @@ private:
     void buildStatusBar();
     void wireControllers();
     void applyDefaultLayout(DesignMode mode);
+    /// Hides the docks' tab bars that have no tab (mainwindow_layout.cpp says why).
+    void hideEmptyTabBars();
     /// Keeps the layout of the mode left, shows the one of `to` (the user's, else the default).
     void switchLayout(DesignMode to);
     void syncModeWidgets(DesignMode mode);

@@ -17,6 +17,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSpinBox>
+#include <QTabBar>
 #include <QToolBar>
 
 namespace gs {
@@ -219,6 +220,25 @@ void MainWindow::saveLayouts()
     m_layouts[int(m_layoutMode)] = saveState();
     for (const DesignMode mode : {DesignMode::Ik, DesignMode::Gait})
         m_settings->setLayoutState(modeKey(mode), m_layouts[int(mode)]);
+}
+
+void MainWindow::hideEmptyTabBars()
+{
+    // Qt's main-window layout (6.4) can leave the tab bar of a dock group it dissolved shown, with no tab, where the
+    // group was while it was being built: at 1366x768 over the left group's first tabs, taking their clicks on some
+    // starts and not on others (the bars' stacking order varies). A dock tab bar with no tab serves nothing; Qt
+    // shows the bars it uses again at its next layout pass.
+    for (QTabBar* bar : findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
+        if (bar->count() == 0 && !bar->isHidden())
+            bar->hide();
+}
+
+bool MainWindow::event(QEvent* e)
+{
+    const bool done = QMainWindow::event(e);  // a layout request or a resize: the docks are laid out by now
+    if (e->type() == QEvent::LayoutRequest || e->type() == QEvent::Resize || e->type() == QEvent::Show)
+        hideEmptyTabBars();
+    return done;
 }
 
 void MainWindow::showEvent(QShowEvent* e)
