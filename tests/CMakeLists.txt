@@ -79,6 +79,8 @@ gaitswarm_test(tst_undo LABELS gui SOURCES support/designerparts.h LIBS gaitswar
 gaitswarm_test(tst_projectmodel LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_widgets)
 # The window's layout at 1366x768 and 1920x1080, per mode (offscreen).
 gaitswarm_test(tst_layout LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_designer)
+# The window as a person uses it: the pose drawn and the status, Undo with a focused box, readable numbers and names.
+gaitswarm_test(tst_window LABELS gui SOURCES support/designerparts.h LIBS gaitswarm_designer)
 
 # `cmake --install` into a DESTDIR: the files land and the installed CLI runs.
 add_test(NAME install_into_destdir

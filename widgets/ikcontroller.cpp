@@ -155,6 +155,13 @@ void IkController::setTarget(const Eigen::Vector2d& target)
         solve();
 }
 
+void IkController::setLiveSolve(bool on)
+{
+    m_live = on;
+    if (on && !m_result && !solving() && m_model->mode() == DesignMode::Ik)
+        solve();
+}
+
 void IkController::moveTarget(const Eigen::Vector2d& from, const Eigen::Vector2d& to)
 {
     m_model->undoStack()->push(new TargetMoveCommand(this, TargetMoveCommand::Point, from, to));
@@ -291,7 +298,11 @@ Eigen::VectorXd IkController::pose() const
         return m_result->angles;
     if (m_snapshot && m_snapshot->best.size() > 0)
         return m_snapshot->best;
-    return m_ikModel ? Eigen::VectorXd(Eigen::VectorXd::Zero(m_ikModel->dof())) : Eigen::VectorXd();
+    if (!m_ikModel)
+        return {};
+    if (m_goal.reference.size() == m_ikModel->dof())
+        return m_goal.reference;
+    return Eigen::VectorXd::Zero(m_ikModel->dof());
 }
 
 void IkController::adoptPose(const Eigen::VectorXd& q)

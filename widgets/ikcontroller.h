@@ -45,7 +45,8 @@ public:
     void setComTarget(const Eigen::Vector2d& target);
     void moveComTarget(const Eigen::Vector2d& from, const Eigen::Vector2d& to);
     bool liveSolve() const { return m_live; }
-    void setLiveSolve(bool on) { m_live = on; }
+    /// Live on also solves the playground's problem when it has no result yet (an edit made while it was off).
+    void setLiveSolve(bool on);
 
     /// A whole solve of the current goal (superseding the one in flight).
     void solve();
@@ -70,7 +71,8 @@ public:
     const std::optional<IkResult>& result() const { return m_result; }
     const std::optional<SwarmSnapshot>& snapshot() const { return m_snapshot; }
     const std::vector<Eigen::VectorXd>& tracePoses() const { return m_trace; }
-    /// The pose to draw: the last result's angles, else the swarm's best, else the rest pose.
+    /// The pose to draw: the last result's angles, else the swarm's best, else the pose a solve starts from (the
+    /// goal's reference crouch, or every joint at 0).
     Eigen::VectorXd pose() const;
     /// Snapshots received for the current solve (the convergence plot's live data).
     const std::vector<SwarmSnapshot>& snapshots() const { return m_snapshots; }

@@ -26,6 +26,7 @@ public:
     std::shared_ptr<const KinematicModel> model() const { return m_model; }
     /// The pose drawn strong (dof radians); an empty vector draws no robot.
     void setPose(const Eigen::VectorXd& q);
+    const Eigen::VectorXd& pose() const { return m_q; }
     /// The swarm to draw (its snapshot's model points); nothing clears it.
     void setSwarm(std::optional<SwarmSnapshot> snapshot);
     /// Poses kept by a trace (Fig. 6), drawn faint.

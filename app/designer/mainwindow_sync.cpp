@@ -111,8 +111,15 @@ void MainWindow::syncStatus()
                               .arg(snap->evaluations));
         return;
     }
-    if (!r)
+    if (m_ik->solving() && !r) {  // a new problem (an edit): the old result is gone, the new one not in yet
+        m_status->setText(tr("solving…"));
         return;
+    }
+    if (!r) {  // an edit with Live off: what is drawn is where a solve starts, not a solution
+        m_status->setText(tr("not solved since the last change: the pose drawn is where a solve starts. Solve (F5), "
+                             "or turn Live on"));
+        return;
+    }
     QString words;
     switch (r->status) {
     case StopReason::Converged: words = tr("converged"); break;

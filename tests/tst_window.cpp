@@ -1,0 +1,110 @@
+// The window as a person uses it (issue 31), driven through the real MainWindow with keys and clicks (offscreen):
+// what is drawn is what the status line describes.
+
+#include "jointlimitsmodel.h"
+#include "mainwindow.h"
+#include "robotview.h"
+#include "support/designerparts.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QStandardPaths>
+#include <QTest>
+#include <QToolBar>
+#include <QUndoStack>
+
+using namespace gs;
+
+namespace {
+
+/// Waits until the document has no solve and no walk in flight, and the last results arrived.
+bool settle(const DesignerParts& doc, int ms = 20000)
+{
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < ms) {
+        QApplication::processEvents(QEventLoop::AllEvents, 10);
+        if (!doc.ik->solving() && !doc.walk->generating()) {
+            QApplication::processEvents();
+            if (!doc.ik->solving() && !doc.walk->generating())
+                return true;
+        }
+    }
+    return false;
+}
+
+QAction* toolBarAction(const MainWindow& w, const char* bar, const QString& text)
+{
+    for (QAction* a : w.findChild<QToolBar*>(QLatin1String(bar))->actions())
+        if (a->text() == text)
+            return a;
+    return nullptr;
+}
+
+/// The status line and the view agree: a status that says "converged" has the result's pose drawn, its foot on the
+/// target by forward kinematics; any other status claims no solution.
+QString drawnAgainstStatus(const MainWindow& w)
+{
+    const QString status = w.statusLine()->text();
+    const auto& r = w.ik()->result();
+    if (!status.startsWith(QLatin1String("converged")))
+        return status.contains(QLatin1String("converged")) ? QStringLiteral("status: ") + status : QString();
+    if (!r || !r->converged())
+        return QStringLiteral("\"%1\" without a converged result").arg(status);
+    if (w.view()->pose() != r->angles)
+        return QStringLiteral("\"%1\", but another pose drawn").arg(status);
+    const auto model = w.view()->model();
+    const Eigen::Vector2d foot = model->pose(w.view()->pose()).point(*model, w.ik()->point());
+    if ((foot - w.ik()->target()).norm() > 1e-6)
+        return QStringLiteral("\"%1\", the drawn foot %2 mm off the target")
+            .arg(status)
+            .arg((foot - w.ik()->target()).norm() * 1000);
+    return {};
+}
+
+}  // namespace
+
+class TestWindow : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    /// A joint-limit edit and its undo with Live off, then Live turned on: the leg drawn is always the one the
+    /// status line describes.
+    void theDrawnPoseIsTheOneTheStatusDescribes()
+    {
+        MainWindow w(false);
+        w.show();
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        QVERIFY(drawnAgainstStatus(w).isEmpty());
+        QAction* live = toolBarAction(w, "ikBar", QStringLiteral("Live"));
+        QVERIFY(live && live->isChecked());
+        live->trigger();  // off
+        QVERIFY(!doc.ik->liveSolve());
+        JointLimitsModel* m = w.jointLimits();
+        QVERIFY(m->setData(m->index(1, JointLimitsModel::MinDeg), -100.0));  // the knee
+        QVERIFY(settle(doc));
+        QVERIFY2(drawnAgainstStatus(w).isEmpty(), qPrintable(drawnAgainstStatus(w)));
+        doc.model->undoStack()->undo();
+        QVERIFY(settle(doc));
+        QVERIFY2(drawnAgainstStatus(w).isEmpty(), qPrintable(drawnAgainstStatus(w)));
+        live->trigger();  // on: the problem as it is now is solved
+        QVERIFY(settle(doc));
+        QVERIFY2(w.statusLine()->text().startsWith(QLatin1String("converged")), qPrintable(w.statusLine()->text()));
+        QVERIFY2(drawnAgainstStatus(w).isEmpty(), qPrintable(drawnAgainstStatus(w)));
+        // And with Live on throughout: an edit and its undo.
+        QVERIFY(m->setData(m->index(1, JointLimitsModel::MinDeg), -100.0));
+        QVERIFY(settle(doc));
+        QVERIFY2(drawnAgainstStatus(w).isEmpty(), qPrintable(drawnAgainstStatus(w)));
+        doc.model->undoStack()->undo();
+        QVERIFY(settle(doc));
+        QVERIFY2(w.statusLine()->text().startsWith(QLatin1String("converged")), qPrintable(w.statusLine()->text()));
+        QVERIFY2(drawnAgainstStatus(w).isEmpty(), qPrintable(drawnAgainstStatus(w)));
+    }
+};
+
+QTEST_MAIN(TestWindow)
+#include "tst_window.moc"
