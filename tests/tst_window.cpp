@@ -1,8 +1,11 @@
 // The window as a person uses it (issue 31), driven through the real MainWindow with keys and clicks (offscreen):
-// what is drawn is what the status line describes.
+// what is drawn is what the status line describes, and Undo is the project's wherever the focus is once an edit is
+// committed.
 
+#include "fieldform.h"
 #include "jointlimitsmodel.h"
 #include "mainwindow.h"
+#include "projectpanel.h"
 #include "robotview.h"
 #include "support/designerparts.h"
 
@@ -103,6 +106,48 @@ private Q_SLOTS:
         QVERIFY(settle(doc));
         QVERIFY2(w.statusLine()->text().startsWith(QLatin1String("converged")), qPrintable(w.statusLine()->text()));
         QVERIFY2(drawnAgainstStatus(w).isEmpty(), qPrintable(drawnAgainstStatus(w)));
+    }
+
+    /// Undo (Ctrl+Z) and Redo with the focus still in the box just edited: once the edit is committed (Enter), they
+    /// undo and redo the project (the title's mark, the History); while a number is being typed, they are the text's.
+    void undoInAFocusedBoxIsTheProjects()
+    {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        FieldForm* form = w.psoPanel()->form();
+        auto* box = qobject_cast<NumberBox*>(form->editor(form->indexOf(QStringLiteral("pso.c1"))));
+        QVERIFY(box && box->isVisible());
+        const double c1 = doc.model->project().gait.ik.pso.c1;
+        box->setFocus();
+        QTRY_VERIFY(box->hasFocus());
+        box->selectAll();
+        QTest::keyClicks(box, QStringLiteral("1.5"));
+        QTest::keyClick(box, Qt::Key_Return);
+        QCOMPARE(doc.model->project().gait.ik.pso.c1, 1.5);
+        QCOMPARE(doc.model->undoStack()->index(), 1);
+        QVERIFY(w.isWindowModified());
+        QVERIFY(box->hasFocus());
+        QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(doc.model->undoStack()->index(), 0);
+        QCOMPARE(doc.model->project().gait.ik.pso.c1, c1);
+        QVERIFY(!w.isWindowModified());
+        QCOMPARE(box->value(), c1);  // the box shows the project's value
+        const QKeyCombination redo = QKeySequence(QKeySequence::Redo)[0];
+        QTest::keyClick(box, redo.key(), redo.keyboardModifiers());
+        QCOMPARE(doc.model->undoStack()->index(), 1);
+        QCOMPARE(doc.model->project().gait.ik.pso.c1, 1.5);
+        QVERIFY(w.isWindowModified());
+        // Typing, not committed: Ctrl+Z takes back the typing, the project stays.
+        QTest::keyClick(box, Qt::Key_End);
+        QTest::keyClicks(box, QStringLiteral("9"));
+        QVERIFY(!box->committed());
+        QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(doc.model->undoStack()->index(), 1);
+        QCOMPARE(doc.model->project().gait.ik.pso.c1, 1.5);
+        QVERIFY(settle(doc));
     }
 };
 

@@ -5,7 +5,9 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QFormLayout>
+#include <QKeyEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLocale>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
@@ -49,6 +51,20 @@ QValidator::State NumberBox::validate(QString& text, int&) const
     bool ok = false;
     t.toDouble(&ok);
     return ok ? QValidator::Acceptable : QValidator::Invalid;
+}
+
+bool NumberBox::committed() const { return lineEdit()->text() == prefix() + textFromValue(value()) + suffix(); }
+
+bool NumberBox::event(QEvent* e)
+{
+    if (e->type() == QEvent::ShortcutOverride) {
+        const auto* key = static_cast<QKeyEvent*>(e);
+        if ((key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) && committed()) {
+            e->ignore();  // not overridden: the window's Undo or Redo takes it
+            return true;
+        }
+    }
+    return QDoubleSpinBox::event(e);
 }
 
 FieldForm::FieldForm(QWidget* parent)

@@ -22,6 +22,13 @@ public:
     QString textFromValue(double value) const override;
     double valueFromText(const QString& text) const override;
     QValidator::State validate(QString& text, int& pos) const override;
+    /// Whether the text shown is the value's (nothing typed since the last Enter, arrow step or focus change).
+    bool committed() const;
+
+protected:
+    /// Undo and Redo are the project's once the box's edit is committed: the box's own text undo would otherwise
+    /// take Ctrl+Z, since the focus stays in the box after Enter. While a number is being typed, they are the text's.
+    bool event(QEvent* e) override;
 };
 
 class FieldForm : public QWidget {

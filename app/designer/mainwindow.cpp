@@ -168,9 +168,9 @@ void MainWindow::buildActions()
     m_export = make(tr("&Export gait…"), QKeySequence(tr("Ctrl+E")), tr("Write the walk as CSV or JSON"));
     m_quit = make(tr("&Quit"), QKeySequence::Quit, tr("Quit GaitSwarm"));
     m_undo = m_model->undoStack()->createUndoAction(this, tr("&Undo"));
-    m_undo->setShortcut(QKeySequence::Undo);
+    m_undo->setShortcuts(QKeySequence::Undo);
     m_redo = m_model->undoStack()->createRedoAction(this, tr("&Redo"));
-    m_redo->setShortcut(QKeySequence::Redo);
+    m_redo->setShortcuts(QKeySequence::Redo);  // every key the platform has for it (Ctrl+Shift+Z, Ctrl+Y)
     m_solve = make(tr("Solve"), QKeySequence(Qt::Key_F5), tr("Solve the IK goal with the whole swarm"));
     m_live = make(tr("Live"), {}, tr("Re-solve while a target is dragged"));
     m_live->setCheckable(true);
