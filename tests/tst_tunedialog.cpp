@@ -124,6 +124,42 @@ private Q_SLOTS:
         QVERIFY(button(d, "start")->isEnabled());
     }
 
+    /// The end of a run reads as its end: the bar full when the run ran to its end (here the swarm's next batch of
+    /// 20 no longer fits the budget of 30), the walks judged of those asked for after Cancel; and the best walk's
+    /// caption says the report's best.
+    void theEndOfARunReadsAsItsEnd()
+    {
+        DesignerSession doc;
+        TuneDialog d(doc.walk);
+        d.show();
+        auto* progress = d.findChild<QProgressBar*>(QStringLiteral("progress"));
+        auto* walk = d.findChild<TuneWalkView*>(QStringLiteral("bestWalk"));
+        const auto captionOfTheBest = [&] {
+            const TuneResult& r = *d.result();
+            return walk->parameters() == r.tunedGait &&
+                   walk->caption().startsWith(QStringLiteral("best so far: %1 ").arg(r.best.score, 0, 'g', 4));
+        };
+        smallRun(d, 30);
+        QSignalSpy finished(&d, &TuneDialog::runFinished);
+        QTest::mouseClick(button(d, "start"), Qt::LeftButton);
+        QVERIFY(finished.wait(120000));
+        QVERIFY(!d.result()->cancelled);
+        QVERIFY(d.result()->evaluations < 30);  // the swarm ended short of the budget
+        QCOMPARE(progress->value(), progress->maximum());
+        QTRY_VERIFY(captionOfTheBest());
+
+        smallRun(d, 2000);
+        QTest::mouseClick(button(d, "start"), Qt::LeftButton);
+        QCOMPARE(progress->value(), 0);
+        QTRY_VERIFY_WITH_TIMEOUT(progress->value() > 1, 60000);
+        QTest::mouseClick(button(d, "cancel"), Qt::LeftButton);
+        QVERIFY(finished.wait(60000));
+        QVERIFY(d.result()->cancelled);
+        QCOMPARE(progress->value(), int(d.result()->evaluations));
+        QVERIFY2(progress->text().startsWith(QLatin1String("stopped")), qPrintable(progress->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(captionOfTheBest(), 30000);
+    }
+
     void aRunOfAnEditedProjectIsNotApplied()
     {
         DesignerSession doc;

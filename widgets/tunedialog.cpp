@@ -53,6 +53,12 @@ double boundValue(const QDoubleSpinBox* b)
 
 QString number(double v) { return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("-"); }
 
+QString bestCaption(double score, TuneObjective objective, bool feasible)
+{
+    return TuneDialog::tr("best so far: %1 %2%3")
+        .arg(number(score), scoreUnit(objective), feasible ? QString() : TuneDialog::tr(", breaks a constraint"));
+}
+
 }  // namespace
 
 TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
@@ -60,6 +66,7 @@ TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
     , m_model(walk->projectModel())
     , m_walkController(walk)
     , m_jobs(this)
+    , m_finalWalk(this, 1)
 {
     setWindowTitle(tr("Tune the walk"));
     setObjectName(QStringLiteral("tuneDialog"));
@@ -67,6 +74,11 @@ TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
     connect(&m_jobs, &TuneJobs::progress, this, &TuneDialog::onProgress);
     connect(&m_jobs, &TuneJobs::bestWalk, this, &TuneDialog::onBestWalk);
     connect(&m_jobs, &TuneJobs::finished, this, &TuneDialog::onFinished);
+    connect(&m_finalWalk, &GaitJobs::finished, this, [this](const JobTicket& t, const GaitOutcome& o) {
+        if (current(t) && o.gait && m_result)
+            m_walk->setWalk(*o.gait,
+                            bestCaption(m_result->best.score, m_result->settings.objective, m_result->best.feasible));
+    });
     // An edit of the project makes a run of the old one stale: the run is discarded, a result can no longer be
     // applied.
     connect(m_model, &ProjectModel::projectChanged, this, [this] {
@@ -81,7 +93,11 @@ TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
     updateButtons();
 }
 
-TuneDialog::~TuneDialog() { m_jobs.cancel(); }
+TuneDialog::~TuneDialog()
+{
+    m_jobs.cancel();
+    m_finalWalk.cancel();
+}
 
 void TuneDialog::buildForm()
 {
@@ -271,6 +287,8 @@ void TuneDialog::start()
     m_report->setRowCount(0);
     m_progress->setRange(0, int(std::min<long long>(s.evaluations, 1 << 30)));
     m_progress->setValue(0);
+    m_progress->setFormat(QStringLiteral("%p%"));
+    m_finalWalk.cancel();
     m_status->setText(tr("Judging the starting walk..."));
     m_startedFrom = m_model->revision().project;
     m_jobs.start(m_model->revision(), m_model->project().robot, m_model->project().gait, s);
@@ -302,9 +320,7 @@ void TuneDialog::onBestWalk(const JobTicket& t, const Gait& gait, double score, 
 {
     if (!current(t))
         return;
-    m_walk->setWalk(gait, tr("best so far: %1 %2%3")
-                              .arg(number(score), scoreUnit(settings().objective),
-                                   feasible ? QString() : tr(", breaks a constraint")));
+    m_walk->setWalk(gait, bestCaption(score, settings().objective, feasible));
 }
 
 void TuneDialog::onFinished(const JobTicket& t, const TuneOutcome& o)
@@ -325,6 +341,35 @@ void TuneDialog::onFinished(const JobTicket& t, const TuneOutcome& o)
             .arg(r.evaluations)
             .arg(r.timeS, 0, 'f', 1)
             .arg(r.cancelled ? tr(", stopped early: the best so far") : QString()));
+    showEnd(r);
+    showBestWalk(r);
+    fillReport(r);
+    updateButtons();
+    Q_EMIT runFinished();
+}
+
+void TuneDialog::showEnd(const TuneResult& r)
+{
+    if (r.cancelled) {  // the walks judged of those asked for, and said so
+        m_progress->setValue(int(std::min<long long>(r.evaluations, m_progress->maximum())));
+        m_progress->setFormat(tr("stopped: %v of %m walks"));
+    } else {  // done: the swarm may end short of the budget (it stalled, or a whole batch no longer fits)
+        m_progress->setValue(m_progress->maximum());
+        m_progress->setFormat(tr("done: %1 walks").arg(r.evaluations));
+    }
+}
+
+void TuneDialog::showBestWalk(const TuneResult& r)
+{
+    const QString caption = bestCaption(r.best.score, r.settings.objective, r.best.feasible);
+    if (m_walk->parameters() == r.tunedGait)
+        m_walk->setCaption(caption);
+    else  // the run ended while its best walk was being generated for drawing: generated here, then drawn
+        m_finalWalk.start(m_model->revision(), m_model->project().robot, r.tunedGait);
+}
+
+void TuneDialog::fillReport(const TuneResult& r)
+{
     m_report->setRowCount(0);
     auto row = [&](const QString& name, const QString& a, const QString& b, const QString& limit, bool met) {
         const int i = m_report->rowCount();
@@ -354,8 +399,6 @@ void TuneDialog::onFinished(const JobTicket& t, const TuneOutcome& o)
     for (size_t i = 0; i < r.parameters.size(); ++i)
         row(r.parameters[i].path, number(r.before[i]), number(r.after[i]),
             QStringLiteral("%1 .. %2").arg(number(r.parameters[i].lo), number(r.parameters[i].hi)), true);
-    updateButtons();
-    Q_EMIT runFinished();
 }
 
 void TuneDialog::apply()

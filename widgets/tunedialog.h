@@ -5,6 +5,7 @@
 // changes the project in one undo step, regenerates the walk and runs it in physics. A run belongs to the project
 // revision it started from: after an edit of the project its result can no longer be applied.
 
+#include "jobs/gaitjobs.h"
 #include "jobs/tunejobs.h"
 
 #include <QDialog>
@@ -61,6 +62,12 @@ private:
     void onProgress(const JobTicket& t, const TuneProgress& p);
     void onBestWalk(const JobTicket& t, const Gait& gait, double score, bool feasible);
     void onFinished(const JobTicket& t, const TuneOutcome& o);
+    /// The progress bar at the run's end: full when it ran to its end, the share judged when stopped.
+    void showEnd(const TuneResult& r);
+    /// The walk view shows the result's best walk, with the report's score (generated in its own lane when the
+    /// run ended before that walk was drawn).
+    void showBestWalk(const TuneResult& r);
+    void fillReport(const TuneResult& r);
     void updateButtons();
     /// Whether a report of ticket `t` belongs to the project as it is now.
     bool current(const JobTicket& t) const;
@@ -68,6 +75,7 @@ private:
     ProjectModel* m_model;
     WalkController* m_walkController;
     TuneJobs m_jobs;
+    GaitJobs m_finalWalk;       ///< the result's best walk, when the run ended before it was drawn
     quint64 m_startedFrom = 0;  ///< the project revision the run (or the shown result) came from
     std::optional<TuneResult> m_result;
     QComboBox* m_objective = nullptr;

@@ -29,6 +29,17 @@ void TuneWalkView::setWalk(const Gait& gait, const QString& caption)
     update();
 }
 
+std::optional<GaitParameters> TuneWalkView::parameters() const
+{
+    return m_gait ? std::optional(m_gait->parameters) : std::nullopt;
+}
+
+void TuneWalkView::setCaption(const QString& caption)
+{
+    m_caption = caption;
+    update();
+}
+
 void TuneWalkView::clear()
 {
     m_gait.reset();

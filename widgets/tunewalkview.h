@@ -19,6 +19,10 @@ public:
     void setWalk(const Gait& gait, const QString& caption);
     void clear();
     bool hasWalk() const { return m_gait.has_value(); }
+    /// The parameters of the walk shown (none: no walk).
+    std::optional<GaitParameters> parameters() const;
+    const QString& caption() const { return m_caption; }
+    void setCaption(const QString& caption);
     int frame() const { return m_frame; }
     bool playing() const { return m_timer.isActive(); }
     void setPlaying(bool on);
