@@ -28,7 +28,7 @@ void smallRun(TuneDialog& d, int evaluations)
     d.findChild<QSpinBox*>(QStringLiteral("evaluations"))->setValue(evaluations);
     auto* table = d.findChild<QTableWidget*>(QStringLiteral("parameters"));
     for (int row = 0; row < table->rowCount(); ++row) {
-        const QString path = table->item(row, 0)->text();
+        const QString path = table->item(row, 0)->data(Qt::UserRole).toString();
         const bool keep = path == QLatin1String("gait.step_length") || path == QLatin1String("gait.period");
         table->item(row, 0)->setCheckState(keep ? Qt::Checked : Qt::Unchecked);
     }
@@ -101,7 +101,7 @@ private Q_SLOTS:
             ++row;
         auto* lo = static_cast<QDoubleSpinBox*>(table->cellWidget(row, 1));
         lo->setValue(lo->value() + lo->singleStep());
-        QCOMPARE(d.settings().parameters[0].path, table->item(row, 0)->text());
+        QCOMPARE(d.settings().parameters[0].path, table->item(row, 0)->data(Qt::UserRole).toString());
         QCOMPARE(d.settings().parameters[0].lo, lo->value());
     }
 

@@ -1,6 +1,6 @@
 // The window as a person uses it (issue 31), driven through the real MainWindow with keys and clicks (offscreen):
-// what is drawn is what the status line describes, and Undo is the project's wherever the focus is once an edit is
-// committed.
+// what is drawn is what the status line describes, Undo is the project's wherever the focus is once an edit is
+// committed, and numbers and labels read as words and sensible numbers.
 
 #include "fieldform.h"
 #include "jointlimitsmodel.h"
@@ -147,6 +147,49 @@ private Q_SLOTS:
         QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(doc.model->undoStack()->index(), 1);
         QCOMPARE(doc.model->project().gait.ik.pso.c1, 1.5);
+        QVERIFY(settle(doc));
+    }
+
+    /// The panels' rows read as words with their unit after the number, and a computed value reads as a number a
+    /// person reads (4 significant digits) while it stays exact: tabbing through its box edits nothing.
+    void numbersAndLabelsReadAsWords()
+    {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        QStringList labels;
+        for (ProjectPanel* panel : {static_cast<ProjectPanel*>(w.psoPanel()), w.gaitPanel(), w.robotPanel()})
+            for (QLabel* label : panel->form()->findChildren<QLabel*>())
+                if (!label->text().isEmpty())  // the rows' labels (the refusal line is empty)
+                    labels << label->text();
+        QVERIFY(labels.size() > 30);
+        for (const QString& label : labels)
+            QVERIFY2(!label.contains(u'_') && !label.contains(u'.') && label.at(0).isUpper(), qPrintable(label));
+        for (const char* words : {"Max joint speed", "Continuity weight", "COM height", "Torso pitch",
+                                  "Angle tolerance", "Thigh length", "Thigh COM offset"})
+            QVERIFY2(labels.contains(QLatin1String(words)), words);
+        // The angle tolerance (1e-4 rad) in degrees.
+        FieldForm* pso = w.psoPanel()->form();
+        auto* angle = qobject_cast<NumberBox*>(pso->editor(pso->indexOf(QStringLiteral("pso.angle_tolerance_deg"))));
+        QCOMPARE(angle->text(), QStringLiteral("0.00573 degrees"));
+        // A computed value (as a COM drag leaves it), shown to 4 digits, kept exact.
+        doc.model->setMode(DesignMode::Gait);
+        const double height = 0.126536401857985;
+        doc.model->editField(*findProjectField(QStringLiteral("gait.com_height")), height);
+        QVERIFY(settle(doc));
+        FieldForm* gait = w.gaitPanel()->form();
+        auto* box = qobject_cast<NumberBox*>(gait->editor(gait->indexOf(QStringLiteral("gait.com_height"))));
+        QTRY_VERIFY(box->isVisible());
+        QCOMPARE(box->text(), QStringLiteral("0.1265 m"));
+        const int steps = doc.model->undoStack()->count();
+        box->setFocus();
+        QTRY_VERIFY(box->hasFocus());
+        QTest::keyClick(box, Qt::Key_Return);
+        QTest::keyClick(box, Qt::Key_Tab);
+        QCOMPARE(doc.model->project().gait.comHeight, height);
+        QCOMPARE(doc.model->undoStack()->count(), steps);
         QVERIFY(settle(doc));
     }
 };

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QFormLayout>
+#include <QHash>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
@@ -13,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace gs {
@@ -28,11 +30,26 @@ NumberBox::NumberBox(QWidget* parent)
 
 QString NumberBox::textFromValue(double value) const
 {
-    return QString::number(value, 'g', QLocale::FloatingPointShortest);
+    const QString shortest = QString::number(value, 'g', QLocale::FloatingPointShortest);
+    qsizetype digits = 0;  // significant digits of the shortest form
+    bool leading = true;
+    for (const QChar c : shortest) {
+        if (c == u'e' || c == u'E')
+            break;
+        if (c.isDigit() && !(leading && c == u'0')) {
+            leading = false;
+            ++digits;
+        }
+    }
+    if (digits <= 6 || std::abs(value) >= 1e6)  // as written; and whole numbers (seeds) whatever their length
+        return shortest;
+    return QString::number(value, 'g', 4);
 }
 
 double NumberBox::valueFromText(const QString& text) const
 {
+    if (text == prefix() + textFromValue(value()) + suffix())
+        return value();  // the value shown, rounded for reading: kept exact
     QString t = text;
     if (!suffix().isEmpty() && t.endsWith(suffix()))
         t.chop(suffix().size());
@@ -65,6 +82,37 @@ bool NumberBox::event(QEvent* e)
         }
     }
     return QDoubleSpinBox::event(e);
+}
+
+QString fieldLabel(const QString& key)
+{
+    static const QHash<QString, QString> special{
+        {QStringLiteral("w"), QStringLiteral("Inertia weight w")},
+        {QStringLiteral("chi"), QStringLiteral("Constriction factor χ")},
+        {QStringLiteral("c1"), QStringLiteral("Own best pull c1")},
+        {QStringLiteral("c2"), QStringLiteral("Swarm best pull c2")},
+        {QStringLiteral("vmax"), QStringLiteral("Max velocity")},
+        {QStringLiteral("rate"), QStringLiteral("Frame rate")},
+        {QStringLiteral("settle"), QStringLiteral("Settle time")},
+    };
+    if (const auto it = special.constFind(key); it != special.constEnd())
+        return *it;
+    QStringList parts = key.split(u'.');
+    for (const char* unit : {"_deg_s", "_deg", "_ms", "_us", "_nm", "_m"})  // the unit is the box's suffix
+        if (parts.last().endsWith(QLatin1String(unit)))
+            parts.last().chop(qsizetype(std::strlen(unit)));
+    if (parts.size() == 2 && parts.first() == QLatin1String("weights"))
+        parts = {parts.last(), QStringLiteral("weight")};
+    else if (parts.size() == 2 && parts.last() == QLatin1String("com"))
+        parts.last() = QStringLiteral("COM offset");
+    QStringList words = parts.join(u' ').split(u'_');
+    for (QString& w : words)
+        if (w == QLatin1String("com") || w == QLatin1String("zmp"))
+            w = w.toUpper();
+    QString label = words.join(u' ');
+    if (!label.isEmpty())
+        label[0] = label[0].toUpper();
+    return label;
 }
 
 FieldForm::FieldForm(QWidget* parent)
@@ -126,7 +174,7 @@ int FieldForm::addField(const FieldInfo& info, const QString& path)
         row.editor->setFocusPolicy(Qt::StrongFocus);  // not Qt::WheelFocus: a wheel over it does not take focus
         row.editor->installEventFilter(this);
     }
-    auto* label = new QLabel(QString::fromLatin1(info.key).replace(u'_', u' '));
+    auto* label = new QLabel(fieldLabel(QLatin1String(info.key)));
     label->setToolTip(tip);
     m_form->addRow(label, row.editor);
     m_rows.push_back(row);

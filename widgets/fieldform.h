@@ -14,7 +14,8 @@ class QLabel;
 namespace gs {
 
 /// A spin box that shows and takes any number in shortest form (1e-06, 0.7298, 5000), not a fixed count of
-/// decimals, so tolerances and seeds read as written.
+/// decimals, so tolerances and seeds read as written; a value that takes more than 6 significant digits to write
+/// (one computed: a COM drag's 0.126536401857985 m) shows 4 (0.1265 m), and is kept exact until edited.
 class NumberBox : public QDoubleSpinBox {
     Q_OBJECT
 public:
@@ -30,6 +31,10 @@ protected:
     /// take Ctrl+Z, since the focus stays in the box after Enter. While a number is being typed, they are the text's.
     bool event(QEvent* e) override;
 };
+
+/// A field's name as a person reads it: words, not its file key ("max_joint_speed_deg_s" reads "Max joint speed",
+/// "weights.continuity" "Continuity weight"); the unit is the box's suffix, the key the tool tip's.
+QString fieldLabel(const QString& key);
 
 class FieldForm : public QWidget {
     Q_OBJECT

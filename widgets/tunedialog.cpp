@@ -1,5 +1,6 @@
 #include "tunedialog.h"
 
+#include "fieldform.h"
 #include "gait/gaitfields.h"
 #include "plotstyle.h"
 #include "tune/tunereport.h"
@@ -31,12 +32,14 @@ namespace gs {
 
 namespace {
 
-/// A bound's box: it shows `value` to the field's decimals and keeps it exact until edited (boundValue()).
+/// A bound's box: it shows `value` as a person reads it (0.001, 1e+06; not 1000000.000) and keeps it exact until
+/// edited (boundValue()).
 QDoubleSpinBox* boundBox(const FieldInfo& f, double value)
 {
-    auto* b = new QDoubleSpinBox;
+    auto* b = new NumberBox;
     b->setRange(f.min, f.max);
-    b->setDecimals(std::max(3, f.decimals()));
+    b->setSingleStep(std::isfinite(f.max - f.min) ? std::pow(10.0, std::floor(std::log10((f.max - f.min) / 100)))
+                                                  : 1.0);
     b->setValue(value);
     b->setProperty("exact", value);
     b->setProperty("shown", b->value());
@@ -234,10 +237,11 @@ void TuneDialog::fillParameters()
             std::any_of(defaults.begin(), defaults.end(), [&](const TuneParameter& p) { return p.path == path; });
         const int row = m_parameters->rowCount();
         m_parameters->insertRow(row);
-        auto* item = new QTableWidgetItem(path);
+        auto* item = new QTableWidgetItem(fieldLabel(path.mid(5)));  // words; the path (gait.key) in its data
+        item->setData(Qt::UserRole, path);
         item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
         item->setCheckState(ticked ? Qt::Checked : Qt::Unchecked);
-        item->setToolTip(QLatin1String(f->info.description));
+        item->setToolTip(QStringLiteral("%1\n%2").arg(QLatin1String(f->info.description), path));
         m_parameters->setItem(row, 0, item);
         m_parameters->setCellWidget(row, 1, boundBox(f->info, range.lo));
         m_parameters->setCellWidget(row, 2, boundBox(f->info, range.hi));
@@ -260,7 +264,8 @@ TuneSettings TuneDialog::settings() const
             continue;
         const auto* lo = static_cast<QDoubleSpinBox*>(m_parameters->cellWidget(row, 1));
         const auto* hi = static_cast<QDoubleSpinBox*>(m_parameters->cellWidget(row, 2));
-        s.parameters.push_back({m_parameters->item(row, 0)->text(), boundValue(lo), boundValue(hi)});
+        s.parameters.push_back(
+            {m_parameters->item(row, 0)->data(Qt::UserRole).toString(), boundValue(lo), boundValue(hi)});
     }
     return s;
 }
