@@ -1,9 +1,11 @@
 // The window as a person uses it (issue 31), driven through the real MainWindow with keys and clicks (offscreen):
 // what is drawn is what the status line describes, Undo is the project's wherever the focus is once an edit is
-// committed, and numbers and labels read as words and sensible numbers.
+// committed, numbers and labels read as words and sensible numbers, and names are shown as the characters they are.
 
+#include "base/units.h"
 #include "fieldform.h"
 #include "jointlimitsmodel.h"
+#include "kinematics/robotvalidation.h"
 #include "mainwindow.h"
 #include "projectpanel.h"
 #include "robotview.h"
@@ -12,9 +14,13 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QHelpEvent>
 #include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QTest>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -48,6 +54,15 @@ QAction* toolBarAction(const MainWindow& w, const char* bar, const QString& text
 
 /// The status line and the view agree: a status that says "converged" has the result's pose drawn, its foot on the
 /// target by forward kinematics; any other status claims no solution.
+/// The tool tip shown (Qt's own label, a window of its own), if any.
+QLabel* visibleToolTip()
+{
+    for (QWidget* top : QApplication::topLevelWidgets())
+        if (top->isVisible() && top->inherits("QTipLabel"))
+            return qobject_cast<QLabel*>(top);
+    return nullptr;
+}
+
 QString drawnAgainstStatus(const MainWindow& w)
 {
     const QString status = w.statusLine()->text();
@@ -191,6 +206,65 @@ private Q_SLOTS:
         QCOMPARE(doc.model->project().gait.comHeight, height);
         QCOMPARE(doc.model->undoStack()->count(), steps);
         QVERIFY(settle(doc));
+    }
+
+    /// A robot whose names look like markup: the unsaved-changes question, the status line, the joint's tool tip
+    /// and every label show the characters, never bold text or an image.
+    void namesAreShownAsTheCharactersTheyAre()
+    {
+        const QString name = QStringLiteral("<b>x</b> <img src=x>");
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        Project p = doc.model->project();
+        p.name = name;
+        p.robot.type = RobotType::Chain;
+        p.robot.name = name;
+        p.robot.chain.base = {0.0, 0.15};
+        p.robot.calibration.clear();  // the biped's servos: no joint of their names here
+        p.robot.chain.links = {{0.075, 0.1, 0.03, {QStringLiteral("<b>hip</b>"), -kPi, kPi}},
+                               {0.075, 0.1, 0.03, {QStringLiteral("<img src=knee>"), -kPi, kPi}}};
+        doc.model->editProject(p, QStringLiteral("a robot named in markup"));
+        QVERIFY(settle(doc));
+        QVERIFY(w.windowTitle().startsWith(name));
+        // Every label that shows a name shows it as plain text.
+        int shown = 0;
+        for (QLabel* label : w.findChildren<QLabel*>())
+            if (label->text().contains(QLatin1String("<b>")) || label->text().contains(QLatin1String("<img"))) {
+                ++shown;
+                QVERIFY2(label->textFormat() == Qt::PlainText, qPrintable(label->text()));
+            }
+        QVERIFY(w.statusLine()->textFormat() == Qt::PlainText);
+        // A joint's tool tip: the first point of the drawn pose that is a joint shows its name, escaped.
+        QLabel* tip = nullptr;
+        const auto model = w.view()->model();
+        QVERIFY2(model, qPrintable(formatErrors(validate(p.robot))));
+        for (const Eigen::Vector2d& at : model->pose(w.view()->pose()).points) {
+            const QPoint p = w.view()->toScreen(at).toPoint();
+            QHelpEvent help(QEvent::ToolTip, p, w.view()->mapToGlobal(p));
+            QApplication::sendEvent(w.view(), &help);
+            if ((tip = visibleToolTip()))
+                break;
+        }
+        QVERIFY(tip);
+        QVERIFY2(tip->text().contains(QLatin1String("&lt;b&gt;hip&lt;/b&gt;")) ||
+                     tip->text().contains(QLatin1String("&lt;img src=knee&gt;")),
+                 qPrintable(tip->text()));
+        // Closing with the edit unsaved asks about the project by its name: as the characters.
+        QString question;
+        Qt::TextFormat format = Qt::RichText;
+        QTimer::singleShot(0, this, [&] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                question = box->text();
+                format = box->textFormat();
+                box->button(QMessageBox::Cancel)->click();
+            }
+        });
+        QVERIFY(!w.close());
+        QVERIFY2(question.startsWith(name), qPrintable(question));
+        QCOMPARE(format, Qt::PlainText);
     }
 };
 

@@ -32,6 +32,7 @@ qt_add_library(gaitswarm_widgets STATIC
     tunewalkview.h tunewalkview.cpp
     tunedialog.h tunedialog.cpp
     pngfile.h pngfile.cpp
+    plaintext.h plaintext.cpp
     urdfpreview.h urdfpreview.cpp
     urdfimportdialog.h urdfimportdialog.cpp
     reporttable.h reporttable.cpp

@@ -3,6 +3,7 @@
 #include "base/enumnames.h"
 #include "io/fileio.h"
 #include "io/gaitfile.h"
+#include "plaintext.h"
 
 #include <QComboBox>
 #include <QCryptographicHash>
@@ -91,7 +92,7 @@ ExportDialog::ExportDialog(const Gait& gait, const QString& name, QWidget* paren
     m_preview->setReadOnly(true);
     m_preview->setLineWrapMode(QPlainTextEdit::NoWrap);
     m_preview->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-    m_status = new QLabel(this);
+    m_status = plainLabel({}, this);
     m_status->setWordWrap(true);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     m_export = buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);

@@ -1,5 +1,6 @@
 #include "fieldform.h"
 #include "gesture.h"
+#include "plaintext.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -118,7 +119,7 @@ QString fieldLabel(const QString& key)
 FieldForm::FieldForm(QWidget* parent)
     : QWidget(parent)
     , m_form(new QFormLayout)
-    , m_message(new QLabel)
+    , m_message(plainLabel())
 {
     auto* box = new QVBoxLayout(this);
     m_form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);

@@ -1,13 +1,13 @@
 #include "gaitplots.h"
 
 #include "gaitcurves.h"
+#include "plaintext.h"
 #include "plotrefresh.h"
 #include "plotstyle.h"
 
 #include "qcustomplotinclude.h"
 
 #include <QHBoxLayout>
-#include <QLabel>
 #include <QScrollArea>
 #include <QStackedLayout>
 #include <QToolButton>
@@ -90,7 +90,7 @@ QCPRange paddedRange(std::initializer_list<const QVector<double>*> data, std::in
 GaitPlots::GaitPlots(QWidget* parent)
     : QWidget(parent)
     , m_plot(new QCustomPlot)
-    , m_emptyLabel(new QLabel)
+    , m_emptyLabel(plainLabel())  // it quotes the walk's errors, and they quote names
 {
     m_refresh = new PlotRefresh(this, m_plot, [this] { applyColours(); });  // before anything asks to replot
     m_visible.fill(true);

@@ -1,6 +1,7 @@
 #include "robotlinkpanel.h"
 
 #include "link/linkprotocol.h"
+#include "plaintext.h"
 #include "walkcontroller.h"
 
 #include <QCheckBox>
@@ -34,7 +35,7 @@ RobotLinkPanel::RobotLinkPanel(WalkController* walk, QWidget* parent)
     , m_speed(new QDoubleSpinBox)
     , m_loops(new QSpinBox)
     , m_live(new QCheckBox(tr("Live: send the pose as it is dragged")))
-    , m_state(new QLabel)
+    , m_state(plainLabel())
     , m_log(new QPlainTextEdit)
 {
     configureWidgets();

@@ -2,6 +2,7 @@
 
 #include "base/units.h"
 #include "kinematics/bipedmodel.h"
+#include "plaintext.h"
 
 #include <QHelpEvent>
 #include <QKeyEvent>
@@ -407,11 +408,11 @@ bool RobotView::event(QEvent* e)
         for (const JointMark& j : m_joints)
             if (QLineF(toScreen(j.centre), help->pos()).length() <= 8) {
                 QToolTip::showText(help->globalPos(),
-                                   tr("%1: %2° (limits %3° … %4°)")
-                                       .arg(j.name)
-                                       .arg(radToDeg(j.angle), 0, 'f', 1)
-                                       .arg(radToDeg(j.minRad), 0, 'f', 1)
-                                       .arg(radToDeg(j.maxRad), 0, 'f', 1),
+                                   plainToolTip(tr("%1: %2° (limits %3° … %4°)")
+                                                    .arg(j.name)
+                                                    .arg(radToDeg(j.angle), 0, 'f', 1)
+                                                    .arg(radToDeg(j.minRad), 0, 'f', 1)
+                                                    .arg(radToDeg(j.maxRad), 0, 'f', 1)),
                                    this);
                 return true;
             }

@@ -1,5 +1,7 @@
 #include "timeline.h"
 
+#include "plaintext.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -28,7 +30,7 @@ Timeline::Timeline(QWidget* parent)
     , m_forward(new QToolButton)
     , m_speed(new QComboBox)
     , m_loop(new QCheckBox(tr("Loop")))
-    , m_label(new QLabel)
+    , m_label(plainLabel())
 {
     auto* row = new QHBoxLayout;
     m_back->setIcon(style()->standardIcon(QStyle::SP_MediaSeekBackward));

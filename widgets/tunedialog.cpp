@@ -2,6 +2,7 @@
 
 #include "fieldform.h"
 #include "gait/gaitfields.h"
+#include "plaintext.h"
 #include "plotstyle.h"
 #include "tune/tunereport.h"
 #include "tunewalkview.h"
@@ -166,7 +167,7 @@ QWidget* TuneDialog::buildResults()
 {
     m_progress = new QProgressBar;
     m_progress->setObjectName(QStringLiteral("progress"));
-    m_status = new QLabel(tr("Start runs the swarm: every candidate walk is generated and simulated in each world."));
+    m_status = plainLabel(tr("Start runs the swarm: every candidate walk is generated and simulated in each world."));
     m_status->setWordWrap(true);
     m_plot = new QCustomPlot;
     m_plot->setMinimumHeight(140);

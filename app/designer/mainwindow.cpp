@@ -5,6 +5,7 @@
 #include "gesture.h"
 #include "jointlimitsmodel.h"
 #include "keyframepanel.h"
+#include "plaintext.h"
 #include "projectpanel.h"
 #include "qualitypanel.h"
 #include "reporttable.h"
@@ -77,9 +78,9 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildStatusBar()
 {
-    m_status = new QLabel;
+    m_status = plainLabel();  // it quotes messages, and they quote names
     m_status->setObjectName(QStringLiteral("solveStatus"));
-    m_cursor = new QLabel;
+    m_cursor = plainLabel();
     m_progress = new QProgressBar;
     m_progress->setMaximumWidth(180);
     m_progress->setVisible(false);
@@ -311,7 +312,7 @@ void MainWindow::buildLeftDocks()
     m_limitsView->setModel(m_limits);
     m_limitsView->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_limitsView->verticalHeader()->hide();
-    m_limitsMessage = new QLabel;
+    m_limitsMessage = plainLabel();
     m_limitsMessage->setWordWrap(true);
     m_limitsMessage->setStyleSheet(QStringLiteral("color: #d02020;"));
     box->addWidget(m_limitsView);

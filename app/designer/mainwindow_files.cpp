@@ -3,6 +3,7 @@
 
 #include "mainwindow.h"
 
+#include "plaintext.h"
 #include "robotlinkpanel.h"
 #include "settings.h"
 #include "urdfimportdialog.h"
@@ -22,9 +23,9 @@ bool MainWindow::maybeSave()
 {
     if (!m_model->isModified())
         return true;
-    const auto answer = QMessageBox::warning(
-        this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(m_model->displayName()),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    const auto answer = plainMessage(this, QMessageBox::Warning, tr("Unsaved changes"),
+                                     tr("%1 has unsaved changes. Save them?").arg(m_model->displayName()),
+                                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save)
         return save();
     return answer == QMessageBox::Discard;
@@ -52,7 +53,7 @@ bool MainWindow::openFile(const QString& path, bool ask)
         return false;
     if (const QString e = m_model->open(path); !e.isEmpty()) {
         // The message names the file and the field; the open project is untouched.
-        QMessageBox::warning(this, tr("Cannot open %1").arg(QFileInfo(path).fileName()), e);
+        plainMessage(this, QMessageBox::Warning, tr("Cannot open %1").arg(QFileInfo(path).fileName()), e);
         return false;
     }
     m_settings->addRecentFile(path);
@@ -98,7 +99,7 @@ bool MainWindow::saveAs()
 bool MainWindow::saveTo(const QString& path)
 {
     if (const QString e = m_model->save(path); !e.isEmpty()) {
-        QMessageBox::warning(this, tr("Cannot save"), e);
+        plainMessage(this, QMessageBox::Warning, tr("Cannot save"), e);
         return false;
     }
     m_settings->addRecentFile(path);
@@ -116,7 +117,7 @@ void MainWindow::exportGait()
     if (QFileInfo(path).suffix().isEmpty())
         path += QStringLiteral(".csv");
     if (const QString e = m_walk->exportGait(path); !e.isEmpty()) {
-        QMessageBox::warning(this, tr("Cannot export"), e);
+        plainMessage(this, QMessageBox::Warning, tr("Cannot export"), e);
         return;
     }
     statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
@@ -132,8 +133,8 @@ void MainWindow::syncRecent()
                         [this, path] {
                             if (!QFileInfo::exists(path)) {
                                 m_settings->removeRecentFile(path);
-                                QMessageBox::warning(this, tr("Cannot open"),
-                                                     tr("%1: the file no longer exists").arg(path));
+                                plainMessage(this, QMessageBox::Warning, tr("Cannot open"),
+                                             tr("%1: the file no longer exists").arg(path));
                                 return;
                             }
                             openFile(path);
