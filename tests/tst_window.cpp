@@ -266,6 +266,25 @@ private Q_SLOTS:
         QVERIFY2(question.startsWith(name), qPrintable(question));
         QCOMPARE(format, Qt::PlainText);
     }
+
+    /// Help > Keyboard shortcuts lists every key of the window: the emergency stop's two and Try in physics too.
+    void theShortcutListHasEveryKey()
+    {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QString list;
+        QTimer::singleShot(0, this, [&] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                list = box->text();
+                box->button(QMessageBox::Ok)->click();
+            }
+        });
+        const QKeyCombination help = QKeySequence(QKeySequence::HelpContents)[0];
+        QTest::keyClick(&w, help.key(), help.keyboardModifiers());
+        for (const char* s : {"Emergency stop", "Shift+Esc", "F12", "Try in physics", "Ctrl+Shift+P", "Undo", "Ctrl+Z"})
+            QVERIFY2(list.contains(QLatin1String(s)), qPrintable(QStringLiteral("%1 not in %2").arg(s, list)));
+    }
 };
 
 QTEST_MAIN(TestWindow)

@@ -279,6 +279,7 @@ void MainWindow::buildRightDocks()
     tabifyDockWidget(robotDock, linkDock);
     psoDock->raise();
     auto* estop = new QAction(tr("Emergency stop"), this);
+    estop->setObjectName(QStringLiteral("emergencyStop"));
     estop->setShortcuts({QKeySequence(tr("Shift+Esc")), QKeySequence(Qt::Key_F12)});
     estop->setShortcutContext(Qt::ApplicationShortcut);
     connect(estop, &QAction::triggered, m_link, &RobotLinkPanel::emergencyStop);
@@ -414,10 +415,16 @@ QString MainWindow::physicsReport() const { return m_physicsReport->text(); }
 void MainWindow::showShortcuts()
 {
     QString rows;
-    for (QAction* a : {m_new, m_open, m_save, m_saveAs, m_export, m_undo, m_redo, m_ikMode, m_gaitMode, m_solve, m_step,
-                       m_run, m_pause, m_reset, m_cancel, m_trace, m_fit, m_play})
+    for (QAction* a : {m_new,   m_open, m_save,   m_saveAs,   m_export,
+                       m_undo,  m_redo, m_ikMode, m_gaitMode, m_solve,
+                       m_step,  m_run,  m_pause,  m_reset,    m_cancel,
+                       m_trace, m_fit,  m_play,   m_physics,  findChild<QAction*>(QStringLiteral("emergencyStop"))}) {
+        QStringList keys;  // every key of the action (the emergency stop has two)
+        for (const QKeySequence& k : a->shortcuts())
+            keys << k.toString(QKeySequence::NativeText).toHtmlEscaped();
         rows += QStringLiteral("<tr><td>%1</td><td><b>%2</b></td></tr>")
-                    .arg(a->text().remove(u'&'), a->shortcut().toString(QKeySequence::NativeText));
+                    .arg(a->text().remove(u'&').toHtmlEscaped(), keys.join(tr(" or ")));
+    }
     rows += tr("<tr><td>Previous / next frame</td><td><b>, / .</b></td></tr>"
                "<tr><td>Zoom about the cursor</td><td><b>wheel</b></td></tr>"
                "<tr><td>Pan</td><td><b>middle button, or Space + drag</b></td></tr>");
