@@ -8,14 +8,18 @@
 #include "kinematics/robotvalidation.h"
 #include "mainwindow.h"
 #include "projectpanel.h"
+#include "qualitypanel.h"
 #include "robotview.h"
 #include "support/designerparts.h"
+#include "timeline.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QHelpEvent>
 #include <QLabel>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStandardPaths>
@@ -284,6 +288,33 @@ private Q_SLOTS:
         QTest::keyClick(&w, help.key(), help.keyboardModifiers());
         for (const char* s : {"Emergency stop", "Shift+Esc", "F12", "Try in physics", "Ctrl+Shift+P", "Undo", "Ctrl+Z"})
             QVERIFY2(list.contains(QLatin1String(s)), qPrintable(QStringLiteral("%1 not in %2").arg(s, list)));
+    }
+
+    /// A flagged frame clicked in the Quality panel is the frame the timeline then shows: the same number.
+    void aFlaggedFrameIsTheFrameItNames()
+    {
+        MainWindow w(false);
+        w.resize(1366, 768);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const DesignerParts doc = partsOf(w);
+        doc.model->setMode(DesignMode::Gait);
+        QVERIFY(settle(doc));
+        Gait flagged = *doc.walk->gait();
+        flagged.frames[131].status = StopReason::MaxIterations;  // one frame that did not converge
+        w.qualityPanel()->setGait(flagged, {});
+        w.findChild<QDockWidget*>(QStringLiteral("qualityDock"))->raise();
+        auto* list = w.qualityPanel()->findChild<QListWidget*>(QStringLiteral("flaggedFrames"));
+        QTRY_VERIFY(list->isVisible());
+        QCOMPARE(list->count(), 1);
+        const QString named = list->item(0)->text().section(u' ', 0, 1);  // "frame N"
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0)).center());
+        QTRY_COMPARE(doc.walk->currentFrame(), 131);
+        QString shown;
+        for (QLabel* label : w.timeline()->findChildren<QLabel*>())
+            if (label->text().contains(QLatin1String("(frame ")))
+                shown = label->text().section(QStringLiteral("(frame "), 1).section(u' ', 0, 0);
+        QCOMPARE(named, QStringLiteral("frame %1").arg(shown));
     }
 };
 

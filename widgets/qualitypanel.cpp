@@ -80,7 +80,7 @@ void QualityPanel::setGait(const std::optional<Gait>& gait, const QString& error
     for (int f : flaggedFrames(*gait)) {
         const GaitFrame& fr = gait->frames[size_t(f)];
         auto* item = new QListWidgetItem(tr("frame %1 at %2 s: %3%4")
-                                             .arg(f)
+                                             .arg(f + 1)  // counted from 1, as the timeline counts them
                                              .arg(fr.time, 0, 'f', 2)
                                              .arg(nameOf(fr.status))
                                              .arg(fr.stable() ? QString() : tr(", unstable")));
