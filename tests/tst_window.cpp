@@ -3,6 +3,7 @@
 // committed, numbers and labels read as words and sensible numbers, and names are shown as the characters they are.
 
 #include "base/units.h"
+#include "exportdialog.h"
 #include "fieldform.h"
 #include "jointlimitsmodel.h"
 #include "kinematics/robotvalidation.h"
@@ -17,12 +18,16 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QHelpEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStandardPaths>
+#include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <QToolBar>
@@ -315,6 +320,28 @@ private Q_SLOTS:
             if (label->text().contains(QLatin1String("(frame ")))
                 shown = label->text().section(QStringLiteral("(frame "), 1).section(u' ', 0, 0);
         QCOMPARE(named, QStringLiteral("frame %1").arg(shown));
+    }
+
+    /// File > Export for the controller closes on writing; the status bar then says what was written where.
+    void anExportSaysWhereItWrote()
+    {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const DesignerParts doc = partsOf(w);
+        doc.model->setMode(DesignMode::Gait);
+        QVERIFY(settle(doc));
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("walk.h"));
+        QTimer::singleShot(0, this, [&] {
+            if (auto* d = qobject_cast<ExportDialog*>(QApplication::activeModalWidget())) {
+                d->path()->setText(path);
+                d->exportButton()->click();
+            }
+        });
+        w.findChild<QAction*>(QStringLiteral("exportForController"))->trigger();
+        QVERIFY(QFile::exists(path));
+        QVERIFY2(w.statusBar()->currentMessage().contains(path), qPrintable(w.statusBar()->currentMessage()));
     }
 };
 

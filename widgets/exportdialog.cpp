@@ -119,15 +119,16 @@ ExportDialog::ExportDialog(const Gait& gait, const QString& name, QWidget* paren
     refresh();
 }
 
-void ExportDialog::openFor(const std::optional<Gait>& gait, const QString& documentPath, QWidget* parent)
+QString ExportDialog::openFor(const std::optional<Gait>& gait, const QString& documentPath, QWidget* parent)
 {
     if (!gait) {
         QMessageBox::information(parent, tr("Export for the controller"),
                                  tr("No walk yet: the gait designer (Ctrl+2) makes one."));
-        return;
+        return {};
     }
     const QString name = documentPath.isEmpty() ? tr("The designer's walk") : QFileInfo(documentPath).fileName();
-    ExportDialog(*gait, name, parent).exec();
+    ExportDialog dialog(*gait, name, parent);
+    return dialog.exec() == QDialog::Accepted ? dialog.status()->text() : QString();  // "Written ..." once closed
 }
 
 ExportRequest ExportDialog::request() const

@@ -25,7 +25,8 @@ public:
     static constexpr int kPreviewLines = 40;
 
     /// The menu's entry: the dialog on `gait` (named after `documentPath`'s file), or a word that there is no walk.
-    static void openFor(const std::optional<Gait>& gait, const QString& documentPath, QWidget* parent);
+    /// What was written ("Written PATH (N bytes)"), for the window to say once the dialog is closed; else empty.
+    static QString openFor(const std::optional<Gait>& gait, const QString& documentPath, QWidget* parent);
 
     QComboBox* format() const { return m_format; }
     QComboBox* protocol() const { return m_protocol; }

@@ -17,6 +17,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTabBar>
 #include <QToolBar>
 
@@ -55,7 +56,11 @@ void MainWindow::buildMenus()
     file->addSeparator();
     file->addActions({m_save, m_saveAs, m_export});
     file->addAction(tr("Export for the &controller…"), this,
-                    [this] { ExportDialog::openFor(m_walk->gait(), m_model->filePath(), this); })
+                    [this] {  // the dialog closes on writing: the window says where it went
+                        const QString written = ExportDialog::openFor(m_walk->gait(), m_model->filePath(), this);
+                        if (!written.isEmpty())
+                            statusBar()->showMessage(written, 10000);
+                    })
         ->setObjectName(QStringLiteral("exportForController"));
     file->addSeparator();
     file->addAction(m_quit);
