@@ -191,7 +191,7 @@ private Q_SLOTS:
         QVERIFY(labels.size() > 30);
         for (const QString& label : labels)
             QVERIFY2(!label.contains(u'_') && !label.contains(u'.') && label.at(0).isUpper(), qPrintable(label));
-        for (const char* words : {"Max joint speed", "Continuity weight", "COM height", "Torso pitch",
+        for (const char* words : {"Max joint speed", "Continuity weight", "COM weight", "COM height", "Torso pitch",
                                   "Angle tolerance", "Thigh length", "Thigh COM offset"})
             QVERIFY2(labels.contains(QLatin1String(words)), words);
         // The angle tolerance (1e-4 rad) in degrees.

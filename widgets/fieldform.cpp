@@ -106,7 +106,7 @@ QString fieldLabel(const QString& key)
         parts = {parts.last(), QStringLiteral("weight")};
     else if (parts.size() == 2 && parts.last() == QLatin1String("com"))
         parts.last() = QStringLiteral("COM offset");
-    QStringList words = parts.join(u' ').split(u'_');
+    QStringList words = parts.join(u'_').split(u'_');
     for (QString& w : words)
         if (w == QLatin1String("com") || w == QLatin1String("zmp"))
             w = w.toUpper();
