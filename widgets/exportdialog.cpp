@@ -3,6 +3,7 @@
 #include "base/enumnames.h"
 #include "io/fileio.h"
 #include "io/gaitfile.h"
+#include "plaintext.h"
 
 #include <QComboBox>
 #include <QCryptographicHash>
@@ -91,7 +92,7 @@ ExportDialog::ExportDialog(const Gait& gait, const QString& name, QWidget* paren
     m_preview->setReadOnly(true);
     m_preview->setLineWrapMode(QPlainTextEdit::NoWrap);
     m_preview->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-    m_status = new QLabel(this);
+    m_status = plainLabel({}, this);
     m_status->setWordWrap(true);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     m_export = buttons->addButton(tr("Export"), QDialogButtonBox::AcceptRole);
@@ -118,15 +119,16 @@ ExportDialog::ExportDialog(const Gait& gait, const QString& name, QWidget* paren
     refresh();
 }
 
-void ExportDialog::openFor(const std::optional<Gait>& gait, const QString& documentPath, QWidget* parent)
+QString ExportDialog::openFor(const std::optional<Gait>& gait, const QString& documentPath, QWidget* parent)
 {
     if (!gait) {
         QMessageBox::information(parent, tr("Export for the controller"),
                                  tr("No walk yet: the gait designer (Ctrl+2) makes one."));
-        return;
+        return {};
     }
     const QString name = documentPath.isEmpty() ? tr("The designer's walk") : QFileInfo(documentPath).fileName();
-    ExportDialog(*gait, name, parent).exec();
+    ExportDialog dialog(*gait, name, parent);
+    return dialog.exec() == QDialog::Accepted ? dialog.status()->text() : QString();  // "Written ..." once closed
 }
 
 ExportRequest ExportDialog::request() const

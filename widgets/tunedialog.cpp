@@ -1,6 +1,8 @@
 #include "tunedialog.h"
 
+#include "fieldform.h"
 #include "gait/gaitfields.h"
+#include "plaintext.h"
 #include "plotstyle.h"
 #include "tune/tunereport.h"
 #include "tunewalkview.h"
@@ -31,12 +33,14 @@ namespace gs {
 
 namespace {
 
-/// A bound's box: it shows `value` to the field's decimals and keeps it exact until edited (boundValue()).
+/// A bound's box: it shows `value` as a person reads it (0.001, 1e+06; not 1000000.000) and keeps it exact until
+/// edited (boundValue()).
 QDoubleSpinBox* boundBox(const FieldInfo& f, double value)
 {
-    auto* b = new QDoubleSpinBox;
+    auto* b = new NumberBox;
     b->setRange(f.min, f.max);
-    b->setDecimals(std::max(3, f.decimals()));
+    b->setSingleStep(std::isfinite(f.max - f.min) ? std::pow(10.0, std::floor(std::log10((f.max - f.min) / 100)))
+                                                  : 1.0);
     b->setValue(value);
     b->setProperty("exact", value);
     b->setProperty("shown", b->value());
@@ -53,6 +57,12 @@ double boundValue(const QDoubleSpinBox* b)
 
 QString number(double v) { return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("-"); }
 
+QString bestCaption(double score, TuneObjective objective, bool feasible)
+{
+    return TuneDialog::tr("best so far: %1 %2%3")
+        .arg(number(score), scoreUnit(objective), feasible ? QString() : TuneDialog::tr(", breaks a constraint"));
+}
+
 }  // namespace
 
 TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
@@ -60,6 +70,7 @@ TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
     , m_model(walk->projectModel())
     , m_walkController(walk)
     , m_jobs(this)
+    , m_finalWalk(this, 1)
 {
     setWindowTitle(tr("Tune the walk"));
     setObjectName(QStringLiteral("tuneDialog"));
@@ -67,6 +78,11 @@ TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
     connect(&m_jobs, &TuneJobs::progress, this, &TuneDialog::onProgress);
     connect(&m_jobs, &TuneJobs::bestWalk, this, &TuneDialog::onBestWalk);
     connect(&m_jobs, &TuneJobs::finished, this, &TuneDialog::onFinished);
+    connect(&m_finalWalk, &GaitJobs::finished, this, [this](const JobTicket& t, const GaitOutcome& o) {
+        if (current(t) && o.gait && m_result)
+            m_walk->setWalk(*o.gait,
+                            bestCaption(m_result->best.score, m_result->settings.objective, m_result->best.feasible));
+    });
     // An edit of the project makes a run of the old one stale: the run is discarded, a result can no longer be
     // applied.
     connect(m_model, &ProjectModel::projectChanged, this, [this] {
@@ -81,7 +97,11 @@ TuneDialog::TuneDialog(WalkController* walk, QWidget* parent)
     updateButtons();
 }
 
-TuneDialog::~TuneDialog() { m_jobs.cancel(); }
+TuneDialog::~TuneDialog()
+{
+    m_jobs.cancel();
+    m_finalWalk.cancel();
+}
 
 void TuneDialog::buildForm()
 {
@@ -147,7 +167,7 @@ QWidget* TuneDialog::buildResults()
 {
     m_progress = new QProgressBar;
     m_progress->setObjectName(QStringLiteral("progress"));
-    m_status = new QLabel(tr("Start runs the swarm: every candidate walk is generated and simulated in each world."));
+    m_status = plainLabel(tr("Start runs the swarm: every candidate walk is generated and simulated in each world."));
     m_status->setWordWrap(true);
     m_plot = new QCustomPlot;
     m_plot->setMinimumHeight(140);
@@ -218,10 +238,11 @@ void TuneDialog::fillParameters()
             std::any_of(defaults.begin(), defaults.end(), [&](const TuneParameter& p) { return p.path == path; });
         const int row = m_parameters->rowCount();
         m_parameters->insertRow(row);
-        auto* item = new QTableWidgetItem(path);
+        auto* item = new QTableWidgetItem(fieldLabel(path.mid(5)));  // words; the path (gait.key) in its data
+        item->setData(Qt::UserRole, path);
         item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
         item->setCheckState(ticked ? Qt::Checked : Qt::Unchecked);
-        item->setToolTip(QLatin1String(f->info.description));
+        item->setToolTip(QStringLiteral("%1\n%2").arg(QLatin1String(f->info.description), path));
         m_parameters->setItem(row, 0, item);
         m_parameters->setCellWidget(row, 1, boundBox(f->info, range.lo));
         m_parameters->setCellWidget(row, 2, boundBox(f->info, range.hi));
@@ -244,7 +265,8 @@ TuneSettings TuneDialog::settings() const
             continue;
         const auto* lo = static_cast<QDoubleSpinBox*>(m_parameters->cellWidget(row, 1));
         const auto* hi = static_cast<QDoubleSpinBox*>(m_parameters->cellWidget(row, 2));
-        s.parameters.push_back({m_parameters->item(row, 0)->text(), boundValue(lo), boundValue(hi)});
+        s.parameters.push_back(
+            {m_parameters->item(row, 0)->data(Qt::UserRole).toString(), boundValue(lo), boundValue(hi)});
     }
     return s;
 }
@@ -271,6 +293,8 @@ void TuneDialog::start()
     m_report->setRowCount(0);
     m_progress->setRange(0, int(std::min<long long>(s.evaluations, 1 << 30)));
     m_progress->setValue(0);
+    m_progress->setFormat(QStringLiteral("%p%"));
+    m_finalWalk.cancel();
     m_status->setText(tr("Judging the starting walk..."));
     m_startedFrom = m_model->revision().project;
     m_jobs.start(m_model->revision(), m_model->project().robot, m_model->project().gait, s);
@@ -302,9 +326,7 @@ void TuneDialog::onBestWalk(const JobTicket& t, const Gait& gait, double score, 
 {
     if (!current(t))
         return;
-    m_walk->setWalk(gait, tr("best so far: %1 %2%3")
-                              .arg(number(score), scoreUnit(settings().objective),
-                                   feasible ? QString() : tr(", breaks a constraint")));
+    m_walk->setWalk(gait, bestCaption(score, settings().objective, feasible));
 }
 
 void TuneDialog::onFinished(const JobTicket& t, const TuneOutcome& o)
@@ -325,6 +347,35 @@ void TuneDialog::onFinished(const JobTicket& t, const TuneOutcome& o)
             .arg(r.evaluations)
             .arg(r.timeS, 0, 'f', 1)
             .arg(r.cancelled ? tr(", stopped early: the best so far") : QString()));
+    showEnd(r);
+    showBestWalk(r);
+    fillReport(r);
+    updateButtons();
+    Q_EMIT runFinished();
+}
+
+void TuneDialog::showEnd(const TuneResult& r)
+{
+    if (r.cancelled) {  // the walks judged of those asked for, and said so
+        m_progress->setValue(int(std::min<long long>(r.evaluations, m_progress->maximum())));
+        m_progress->setFormat(tr("stopped: %v of %m walks"));
+    } else {  // done: the swarm may end short of the budget (it stalled, or a whole batch no longer fits)
+        m_progress->setValue(m_progress->maximum());
+        m_progress->setFormat(tr("done: %1 walks").arg(r.evaluations));
+    }
+}
+
+void TuneDialog::showBestWalk(const TuneResult& r)
+{
+    const QString caption = bestCaption(r.best.score, r.settings.objective, r.best.feasible);
+    if (m_walk->parameters() == r.tunedGait)
+        m_walk->setCaption(caption);
+    else  // the run ended while its best walk was being generated for drawing: generated here, then drawn
+        m_finalWalk.start(m_model->revision(), m_model->project().robot, r.tunedGait);
+}
+
+void TuneDialog::fillReport(const TuneResult& r)
+{
     m_report->setRowCount(0);
     auto row = [&](const QString& name, const QString& a, const QString& b, const QString& limit, bool met) {
         const int i = m_report->rowCount();
@@ -354,8 +405,6 @@ void TuneDialog::onFinished(const JobTicket& t, const TuneOutcome& o)
     for (size_t i = 0; i < r.parameters.size(); ++i)
         row(r.parameters[i].path, number(r.before[i]), number(r.after[i]),
             QStringLiteral("%1 .. %2").arg(number(r.parameters[i].lo), number(r.parameters[i].hi)), true);
-    updateButtons();
-    Q_EMIT runFinished();
 }
 
 void TuneDialog::apply()

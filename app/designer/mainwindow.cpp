@@ -5,6 +5,7 @@
 #include "gesture.h"
 #include "jointlimitsmodel.h"
 #include "keyframepanel.h"
+#include "plaintext.h"
 #include "projectpanel.h"
 #include "qualitypanel.h"
 #include "reporttable.h"
@@ -77,9 +78,9 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildStatusBar()
 {
-    m_status = new QLabel;
+    m_status = plainLabel();  // it quotes messages, and they quote names
     m_status->setObjectName(QStringLiteral("solveStatus"));
-    m_cursor = new QLabel;
+    m_cursor = plainLabel();
     m_progress = new QProgressBar;
     m_progress->setMaximumWidth(180);
     m_progress->setVisible(false);
@@ -168,9 +169,9 @@ void MainWindow::buildActions()
     m_export = make(tr("&Export gait…"), QKeySequence(tr("Ctrl+E")), tr("Write the walk as CSV or JSON"));
     m_quit = make(tr("&Quit"), QKeySequence::Quit, tr("Quit GaitSwarm"));
     m_undo = m_model->undoStack()->createUndoAction(this, tr("&Undo"));
-    m_undo->setShortcut(QKeySequence::Undo);
+    m_undo->setShortcuts(QKeySequence::Undo);
     m_redo = m_model->undoStack()->createRedoAction(this, tr("&Redo"));
-    m_redo->setShortcut(QKeySequence::Redo);
+    m_redo->setShortcuts(QKeySequence::Redo);  // every key the platform has for it (Ctrl+Shift+Z, Ctrl+Y)
     m_solve = make(tr("Solve"), QKeySequence(Qt::Key_F5), tr("Solve the IK goal with the whole swarm"));
     m_live = make(tr("Live"), {}, tr("Re-solve while a target is dragged"));
     m_live->setCheckable(true);
@@ -278,6 +279,7 @@ void MainWindow::buildRightDocks()
     tabifyDockWidget(robotDock, linkDock);
     psoDock->raise();
     auto* estop = new QAction(tr("Emergency stop"), this);
+    estop->setObjectName(QStringLiteral("emergencyStop"));
     estop->setShortcuts({QKeySequence(tr("Shift+Esc")), QKeySequence(Qt::Key_F12)});
     estop->setShortcutContext(Qt::ApplicationShortcut);
     connect(estop, &QAction::triggered, m_link, &RobotLinkPanel::emergencyStop);
@@ -311,7 +313,7 @@ void MainWindow::buildLeftDocks()
     m_limitsView->setModel(m_limits);
     m_limitsView->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_limitsView->verticalHeader()->hide();
-    m_limitsMessage = new QLabel;
+    m_limitsMessage = plainLabel();
     m_limitsMessage->setWordWrap(true);
     m_limitsMessage->setStyleSheet(QStringLiteral("color: #d02020;"));
     box->addWidget(m_limitsView);
@@ -413,10 +415,16 @@ QString MainWindow::physicsReport() const { return m_physicsReport->text(); }
 void MainWindow::showShortcuts()
 {
     QString rows;
-    for (QAction* a : {m_new, m_open, m_save, m_saveAs, m_export, m_undo, m_redo, m_ikMode, m_gaitMode, m_solve, m_step,
-                       m_run, m_pause, m_reset, m_cancel, m_trace, m_fit, m_play})
+    for (QAction* a : {m_new,   m_open, m_save,   m_saveAs,   m_export,
+                       m_undo,  m_redo, m_ikMode, m_gaitMode, m_solve,
+                       m_step,  m_run,  m_pause,  m_reset,    m_cancel,
+                       m_trace, m_fit,  m_play,   m_physics,  findChild<QAction*>(QStringLiteral("emergencyStop"))}) {
+        QStringList keys;  // every key of the action (the emergency stop has two)
+        for (const QKeySequence& k : a->shortcuts())
+            keys << k.toString(QKeySequence::NativeText).toHtmlEscaped();
         rows += QStringLiteral("<tr><td>%1</td><td><b>%2</b></td></tr>")
-                    .arg(a->text().remove(u'&'), a->shortcut().toString(QKeySequence::NativeText));
+                    .arg(a->text().remove(u'&').toHtmlEscaped(), keys.join(tr(" or ")));
+    }
     rows += tr("<tr><td>Previous / next frame</td><td><b>, / .</b></td></tr>"
                "<tr><td>Zoom about the cursor</td><td><b>wheel</b></td></tr>"
                "<tr><td>Pan</td><td><b>middle button, or Space + drag</b></td></tr>");
