@@ -70,5 +70,5 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libqt6core6 (>= 6.4), libqt6gui6 (>= 6.4), libqt6widgets6 (>= 6.4), libqt6printsupport6 (>= 6.4), libqt6serialport6 (>= 6.4), libqt6concurrent6 (>= 6.4), qt6-qpa-plugins, libqcustomplot2.1-qt6, libbox2d2, liburdfdom-model3.0")
+    "libqt6core6 (>= 6.4), libqt6gui6 (>= 6.4), libqt6widgets6 (>= 6.4), libqt6printsupport6 (>= 6.4), libqt6serialport6 (>= 6.4), libqt6concurrent6 (>= 6.4), qt6-qpa-plugins, libqcustomplot2.1-qt6, libbox2d2, libmujoco2.2.2, liburdfdom-model3.0")
 include(CPack)

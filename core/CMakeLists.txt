@@ -1,9 +1,22 @@
 # gaitswarm_core: the model, the swarm, IK-PSO, the files, the jobs, the robot link and the physics check. Eigen,
-# Qt6::Core, Qt6::Concurrent (core/jobs), Qt6::SerialPort (core/link) and, behind their own headers, Box2D (core/sim)
-# and urdfdom (core/urdf): no GUI, ever.
+# Qt6::Core, Qt6::Concurrent (core/jobs), Qt6::SerialPort (core/link) and, behind their own headers, Box2D and MuJoCo
+# (core/sim) and urdfdom (core/urdf): no GUI, ever.
 find_package(Qt6 6.4 REQUIRED COMPONENTS SerialPort)
 # Box2D 2.4 (Debian's libbox2d-dev) ships a CMake config with the imported target box2d::box2d.
 find_package(box2d 2.4 REQUIRED CONFIG)
+# MuJoCo 2.2 (Debian's libmujoco-dev) ships a CMake config with mujoco::mujoco; its types stay inside
+# core/sim/simworldmujoco.cpp.
+find_package(mujoco 2.2 REQUIRED CONFIG)
+# Debian's 2.2.2 config names /usr/include/libqhull_r/ (a build dependency of MuJoCo, not of its users: mujoco.h
+# needs no qhull header), which is there only with libqhull-dev: keep the include paths that exist.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(_mujoco_kept "")
+foreach(_dir IN LISTS _mujoco_includes)
+  if(EXISTS "${_dir}")
+    list(APPEND _mujoco_kept "${_dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_kept}")
 # urdfdom (Debian's liburdfdom-dev) reads URDF files for core/urdf; its types stay inside core/urdf/urdfreader.cpp.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET GLOBAL urdfdom)
@@ -84,7 +97,7 @@ qt_add_library(gaitswarm_core STATIC
     jobs/simjobs.h jobs/simjobs.cpp
     jobs/tunejobs.h jobs/tunejobs.cpp
     sim/simsettings.h sim/simsettings.cpp
-    sim/simworld.h sim/simworld.cpp
+    sim/simworld.h sim/simworld.cpp sim/simworldengine.h sim/simworldbox2d.cpp sim/simworldmujoco.cpp
     sim/servomodel.h sim/servomodel.cpp
     sim/simrobot.h sim/simrobot.cpp
     sim/simreport.h
@@ -108,7 +121,7 @@ qt_add_library(gaitswarm_core STATIC
 )
 target_include_directories(gaitswarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gaitswarm_core PUBLIC Qt6::Core Qt6::Concurrent Qt6::SerialPort Eigen3::Eigen
-                                     PRIVATE box2d::box2d PkgConfig::URDFDOM gaitswarm_warnings)
+                                     PRIVATE box2d::box2d mujoco::mujoco PkgConfig::URDFDOM gaitswarm_warnings)
 target_compile_definitions(gaitswarm_core PUBLIC QT_NO_KEYWORDS)
 set_target_properties(gaitswarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

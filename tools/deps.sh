@@ -2,7 +2,7 @@
 # Installs what GaitSwarm needs to build and test, from Debian's packages (Debian 12+, Ubuntu 24.04+: Qt 6.4 or newer).
 # Fast when everything is already there (no apt-get update). With --bench, also the benchmark peers.
 set -eu
-PKGS="cmake g++ make qt6-base-dev qt6-serialport-dev libeigen3-dev libqcustomplot-dev libbox2d-dev liburdfdom-dev pkg-config"
+PKGS="cmake g++ make qt6-base-dev qt6-serialport-dev libeigen3-dev libqcustomplot-dev libbox2d-dev libmujoco-dev liburdfdom-dev pkg-config"
 # The export tests: the Arduino sketches built for the Uno and the Mega (docs/export.md), the MicroPython module run.
 PKGS="$PKGS gcc-avr avr-libc arduino-core-avr arduino-mk python3"
 if [ "${1:-}" = "--bench" ]; then

@@ -44,6 +44,7 @@ int runSimulate(const QStringList& arguments)
         {QStringLiteral("json"), QStringLiteral("Print the report as one JSON object.")},
     });
     const SimSettings defaults;
+    addFieldOptions(p, simFields(), defaults, QStringLiteral("sim"));
     addFieldOptions(p, simVerdictFields(), defaults.verdict, QStringLiteral("sim.verdict"));
     if (!parseArguments(p, arguments))
         return ExitConverged;
@@ -59,6 +60,7 @@ int runSimulate(const QStringList& arguments)
     SimSettings settings;
     if (p.isSet(QStringLiteral("friction")))
         settings.friction = parseNumber(QStringLiteral("friction"), p.value(QStringLiteral("friction")));
+    applyFieldOptions(p, simFields(), settings);
     applyFieldOptions(p, simVerdictFields(), settings.verdict);
     if (const QString e = settings.validate(); !e.isEmpty())
         throw BadInput{e.startsWith(QLatin1String("sim.friction")) ? QStringLiteral("--friction: ") + e : e};

@@ -108,7 +108,8 @@ QJsonObject simSettingsToJson(const SimSettings& s)
     QJsonObject verdict;
     for (const Field<SimVerdictSettings>& f : simVerdictFields())
         verdict.insert(QLatin1String(f.info.key), std::round(f.fileValue(s.verdict) * 1e9) / 1e9);
-    return {{QStringLiteral("time_step_s"), s.timeStep},
+    return {{QStringLiteral("engine"), simEngineName(s.engine)},
+            {QStringLiteral("time_step_s"), s.timeStep},
             {QStringLiteral("velocity_iterations"), s.velocityIterations},
             {QStringLiteral("position_iterations"), s.positionIterations},
             {QStringLiteral("length_scale"), s.lengthScale},

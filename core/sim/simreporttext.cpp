@@ -34,15 +34,19 @@ QString simReportText(const SimResult& res, int frames)
     const SimSettings& s = res.settings;
     QString out;
     QTextStream t(&out);
-    t << QStringLiteral("simulate    %1: %2 frames over %3 s; step %4 ms, %5 velocity / %6 position iterations, "
-                        "scale %7, friction %8, settled %9 s\n")
+    // Box2D's line as it always was; MuJoCo's names its world and has no iterations or scale to show.
+    const QString engine = s.engine == SimEngine::MuJoCo
+                               ? QStringLiteral("MuJoCo sagittal world")
+                               : QStringLiteral("%1 velocity / %2 position iterations, scale %3")
+                                     .arg(s.velocityIterations)
+                                     .arg(s.positionIterations)
+                                     .arg(s.lengthScale);
+    t << QStringLiteral("simulate    %1: %2 frames over %3 s; step %4 ms, %5, friction %6, settled %7 s\n")
              .arg(res.robot.name)
              .arg(frames)
              .arg(r.duration, 0, 'f', 2)
              .arg(s.timeStep * 1000.0)
-             .arg(s.velocityIterations)
-             .arg(s.positionIterations)
-             .arg(s.lengthScale)
+             .arg(engine)
              .arg(s.friction)
              .arg(s.settleTime);
     t << "walk        " << (r.fell ? fallText(r) : QStringLiteral("walked: stayed up to the end")) << '\n';

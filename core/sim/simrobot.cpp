@@ -140,12 +140,12 @@ QString SimRobot::check(const RobotDescription& robot, const SimSettings& settin
         spec.mass = masses[size_t(b)].mass;
         spec.com = masses[size_t(b)].com;
         spec.inertia = masses[size_t(b)].inertia;
-        if (!SimWorld::representable(spec, settings.lengthScale))
+        if (!SimWorld::representable(spec, settings.engine, settings.lengthScale))
             return QStringLiteral("robot: the %1's mass %2 kg and rotational inertia %3 kg m^2 are out of the "
                                   "engine's (float) range at length scale %4")
                 .arg(bodyName(Body(b)), num(spec.mass), num(spec.inertia), num(settings.lengthScale));
     }
-    const double skin = 2.0 * SimWorld::skin(settings.lengthScale);  // m, twice the skin at this scale
+    const double skin = 2.0 * SimWorld::skin(settings.engine, settings.lengthScale);  // m, twice the skin at this scale
     const std::pair<const char*, double> sizes[] = {{"robot.torso.length", d.torso.length},
                                                     {"robot.thigh.length", d.thigh.length},
                                                     {"robot.shank.length", d.shank.length},
@@ -168,7 +168,7 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimSett
     const BipedDescription& d = m_desc;
     // The stance sole half the engine's linear slop into the ground, where a resting contact settles: the first
     // step already stands on it.
-    const BipedModel model(d, stance, {stanceX, -0.5 * SimWorld::slop(settings.lengthScale)});
+    const BipedModel model(d, stance, {stanceX, -0.5 * SimWorld::slop(settings.engine, settings.lengthScale)});
     const auto pose = model.pose(q);
     const auto at = [&](const QString& name) { return pose.point(model, name); };
     const auto dir = [](const Eigen::Vector2d& from, const Eigen::Vector2d& to) {

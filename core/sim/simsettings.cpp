@@ -19,7 +19,23 @@ QString range(const QString& field, double v, double lo, double hi, const char* 
 }
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const char* const kJoints[] = {"left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"};
+
+const Field<SimSettings> kFields[] = {
+    {{.key = "engine",
+      .type = FieldType::Choice,
+      .description = "Physics engine: box2d (the planar world) or mujoco (the sagittal world: the torso on a planar "
+                     "root, slide x, slide z and a pitch hinge, so the robot cannot fall sideways).",
+      .cli = "engine",
+      .names = kSimEngineNames,
+      .nameCount = 2},
+     [](const SimSettings& s) { return double(s.engine); },
+     [](SimSettings& s, double v) { s.engine = SimEngine(int(v)); }},
+};
 }  // namespace
+
+FieldTable<SimSettings> simFields() { return kFields; }
+
+QString simEngineName(SimEngine e) { return QLatin1String(kSimEngineNames[e == SimEngine::MuJoCo ? 1 : 0]); }
 
 QString SimSettings::validate() const
 {
@@ -39,6 +55,8 @@ QString SimSettings::validate() const
     for (const QString& c : checks)
         if (!c.isEmpty())
             return c;
+    if (const FieldErrors e = validateFields(simFields(), *this, QStringLiteral("sim")); !e.empty())
+        return QStringLiteral("%1 = %2: %3").arg(e.front().path, e.front().value, e.front().reason);
     if (const FieldErrors e = validateFields(simVerdictFields(), verdict, QStringLiteral("sim.verdict")); !e.empty())
         return QStringLiteral("%1 = %2: %3").arg(e.front().path, e.front().value, e.front().reason);
     for (size_t j = 0; j < 6; ++j) {

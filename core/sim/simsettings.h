@@ -2,6 +2,8 @@
 // How a walk is simulated (docs/simulation.md): the engine's step and iterations, the world's length scale, the
 // ground, the servo model and what counts as a fall. SI units and radians.
 
+#include "base/fieldtable.h"
+
 #include <QString>
 
 #include <array>
@@ -9,6 +11,12 @@
 #include <optional>
 
 namespace gs {
+
+/// The physics engine behind the world (docs/simulation.md#engines): Box2D's planar world, or MuJoCo's sagittal
+/// world (the torso on a planar root, slide x, slide z and a hinge about the lateral axis, as on a boom).
+enum class SimEngine { Box2D, MuJoCo };
+/// Names in enum order, as files and the command line spell them.
+inline constexpr const char* kSimEngineNames[] = {"box2d", "mujoco"};
 
 /// The servo model every joint follows (position control with a speed and a torque limit), and the numbers used
 /// for a joint the robot file does not calibrate. A per-joint override wins over the calibration and the defaults.
@@ -44,6 +52,9 @@ struct SimVerdictSettings {
 };
 
 struct SimSettings {
+    /// The engine (`sim.engine`, simFields()). MuJoCo ignores the iterations and the length scale (it works in SI,
+    /// in double precision, with its own solver's defaults).
+    SimEngine engine = SimEngine::Box2D;
     /// s, fixed. With Box2D's own default iterations (8 and 3) a 0.5 ms step matches a 0.25 ms step with 200 and 50
     /// iterations to a fraction of a millimetre (docs/simulation.md); at 1 ms the stance foot slides and the walk
     /// falls short.
@@ -66,5 +77,9 @@ struct SimSettings {
     /// Empty when valid; otherwise "sim.field = value: reason".
     QString validate() const;
 };
+
+/// The `sim` fields that have a field table (engine): the command line's options and the validation.
+FieldTable<SimSettings> simFields();
+QString simEngineName(SimEngine e);  ///< "box2d", "mujoco"
 
 }  // namespace gs

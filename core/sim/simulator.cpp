@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 namespace gs {
 
@@ -151,8 +152,8 @@ public:
         , m_rep(res.report)
         , m_servos(servoSpecs(gait.robot, settings.servo))
         , m_plan(planFrames(gait, m_rep.steps))
-        , m_world(settings.lengthScale, gait.parameters.gravity, settings.timeStep, settings.velocityIterations,
-                  settings.positionIterations)
+        , m_world(settings.engine, settings.lengthScale, gait.parameters.gravity, settings.timeStep,
+                  settings.velocityIterations, settings.positionIterations)
     {
         const BipedDescription& d = gait.robot.biped;
         for (const ServoSpec& s : m_servos)
@@ -515,9 +516,13 @@ SimOutcome simulateGait(const Gait& gait, const SimSettings& settings, const Sim
     res.robot = gait.robot;
     res.settings = settings;
     res.gravity = gait.parameters.gravity;
-    {
+    try {
         Run run(gait, settings, res);
         run.run(control);
+    } catch (const std::exception& e) {  // an engine that refused the model or failed in a step (simworld.h)
+        out.error =
+            QStringLiteral("sim.engine = %1: %2").arg(simEngineName(settings.engine), QString::fromUtf8(e.what()));
+        return out;
     }
     res.report.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0).count();
     out.result = std::move(res);

@@ -1,253 +1,83 @@
 #include "sim/simworld.h"
 
-#include <box2d/box2d.h>
-
-#include <Eigen/Geometry>
+#include "sim/simworldengine.h"
 
 #include <cmath>
-#include <limits>
-#include <stdexcept>
-#include <vector>
 
 namespace gs {
 
-namespace {
-// The robot's shapes: one negative group, so they never collide with each other (the model is planar: the legs
-// are side by side, not in one plane).
-constexpr int16 kRobotGroup = -1;
-}  // namespace
-
-struct SimWorld::Impl {
-    explicit Impl(double scale, double gravity)
-        : world(b2Vec2(0.0f, float(-scale * gravity)))
-    {
-        world.SetAllowSleeping(false);
-        world.SetContinuousPhysics(false);
-        world.SetWarmStarting(true);
-        b2BodyDef def;
-        def.type = b2_staticBody;
-        ground = world.CreateBody(&def);
-    }
-    b2World world;
-    b2Body* ground = nullptr;
-    std::vector<b2Body*> bodies;
-    /// Per body, engine units: where its frame's origin (the one the caller knows) lies in the engine body's frame.
-    /// The engine body's origin is the centre of mass (see addBody), so this is minus the centre of mass.
-    std::vector<b2Vec2> origin;
-    std::vector<b2Fixture*> boxes;
-    std::vector<b2RevoluteJoint*> joints;
-    int velocityIterations = 8, positionIterations = 3;
-};
-
 SimWorld::SimWorld(double lengthScale, double gravity, double timeStep, int velocityIterations, int positionIterations)
-    : m(std::make_unique<Impl>(lengthScale, gravity))
+    : SimWorld(SimEngine::Box2D, lengthScale, gravity, timeStep, velocityIterations, positionIterations)
+{
+}
+
+SimWorld::SimWorld(SimEngine engine, double lengthScale, double gravity, double timeStep, int velocityIterations,
+                   int positionIterations)
+    : m(engine == SimEngine::MuJoCo
+            ? makeMujocoEngine(gravity, timeStep)
+            : makeBox2DEngine(lengthScale, gravity, timeStep, velocityIterations, positionIterations))
+    , m_engine(engine)
     , m_scale(lengthScale)
     , m_dt(timeStep)
 {
-    m->velocityIterations = velocityIterations;
-    m->positionIterations = positionIterations;
 }
 
 SimWorld::~SimWorld() = default;
 
-double SimWorld::skin(double lengthScale) { return double(b2_polygonRadius) / lengthScale; }
-double SimWorld::slop(double lengthScale) { return double(b2_linearSlop) / lengthScale; }
-
-namespace {
-/// A box of world-unit extents whose outer surface (core plus Box2D's skin) is exactly the given rectangle.
-b2PolygonShape skinnedBox(double x0, double x1, double y0, double y1)
+double SimWorld::skin(SimEngine engine, double lengthScale)
 {
-    const double r = b2_polygonRadius;
-    const double hx = 0.5 * (x1 - x0) - r, hy = 0.5 * (y1 - y0) - r;
-    if (!(hx > 0.0) || !(hy > 0.0))  // the caller checks sizes against the skin (SimRobot validates the robot)
-        throw std::invalid_argument("SimWorld: box thinner than Box2D's polygon skin at this length scale");
-    b2PolygonShape shape;
-    shape.SetAsBox(float(hx), float(hy), b2Vec2(float(0.5 * (x0 + x1)), float(0.5 * (y0 + y1))), 0.0f);
-    return shape;
+    return engine == SimEngine::MuJoCo ? 0.0 : skin(lengthScale);
 }
-}  // namespace
-
-void SimWorld::addGround(double x0, double x1, double friction)
+double SimWorld::slop(SimEngine engine, double lengthScale)
 {
-    const double s = m_scale;
-    const b2PolygonShape shape = skinnedBox(x0 * s, x1 * s, -1.0 * s, 0.0);
-    b2FixtureDef fd;
-    fd.shape = &shape;
-    fd.friction = float(friction);
-    fd.restitution = 0.0f;
-    fd.density = 0.0f;
-    fd.userData.pointer = 0;
-    m->ground->CreateFixture(&fd);
+    return engine == SimEngine::MuJoCo ? 0.0 : slop(lengthScale);
 }
 
-bool SimWorld::representable(const BodySpec& spec, double lengthScale)
+bool SimWorld::representable(const BodySpec& spec, SimEngine engine, double lengthScale)
 {
-    // What Box2D computes from the mass data in float (b2Body::SetMassData): the mass, its inverse, the inertia
-    // about the centre of mass and its inverse must all be finite and positive.
-    const float mass = float(spec.mass), inertia = float(spec.inertia * lengthScale * lengthScale);
-    const auto finitePositive = [](float v) { return std::isfinite(v) && v >= std::numeric_limits<float>::min(); };
-    return finitePositive(mass) && finitePositive(1.0f / mass) && finitePositive(inertia) &&
-           finitePositive(1.0f / inertia) && spec.com.allFinite() && spec.position.allFinite() &&
+    if (engine == SimEngine::Box2D)
+        return representable(spec, lengthScale);
+    constexpr double kMinVal = 1e-15;  // MuJoCo's mjMINVAL: its compiler refuses a moving body's mass or inertia below
+    const auto ok = [](double v) { return std::isfinite(v) && v > kMinVal && v < 1e15; };
+    return ok(spec.mass) && ok(spec.inertia) && spec.com.allFinite() && spec.position.allFinite() &&
            std::isfinite(spec.angle);
 }
 
-int SimWorld::addBody(const BodySpec& spec)
-{
-    if (!representable(spec, m_scale))  // SimRobot::check() refuses such a robot with a message first
-        throw std::invalid_argument("SimWorld::addBody: mass and inertia must be finite and > 0 in float");
-    const double s = m_scale;
-    // The engine body's origin is put at the centre of mass, so the mass data's centre is 0 and its inertia the one
-    // about the centre of mass: Box2D subtracts m |c|^2 from the inertia it is given (b2MassData.I is about the body
-    // origin), which in float loses the inertia entirely when |c| is large against the body's radius of gyration.
-    const Eigen::Vector2d com = spec.position + Eigen::Rotation2Dd(spec.angle) * spec.com;
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position.Set(float(com.x() * s), float(com.y() * s));
-    def.angle = float(spec.angle);
-    def.allowSleep = false;
-    def.linearDamping = 0.0f;
-    def.angularDamping = 0.0f;
-    def.userData.pointer = uintptr_t(m->bodies.size() + 1);
-    b2Body* b = m->world.CreateBody(&def);
-    b2MassData md;
-    md.mass = float(spec.mass);
-    md.center.SetZero();
-    md.I = float(spec.inertia * s * s);  // about the centre, which is the origin: Box2D's m_I is exactly this
-    b->SetMassData(&md);
-    if (!(b->GetInertia() > 0.0f) || b->GetMass() != md.mass)  // our own check, whatever NDEBUG Box2D was built with
-        throw std::logic_error("SimWorld::addBody: Box2D did not take the mass data");
-    m->bodies.push_back(b);
-    m->origin.push_back(b2Vec2(float(-spec.com.x() * s), float(-spec.com.y() * s)));
-    return int(m->bodies.size()) - 1;
-}
-
+void SimWorld::addGround(double x0, double x1, double friction) { m->addGround(x0, x1, friction); }
+int SimWorld::addBody(const BodySpec& spec) { return m->addBody(spec); }
 int SimWorld::addBox(int body, double x0, double x1, double y0, double y1, double friction)
 {
-    const double s = m_scale;
-    const b2Vec2 o = m->origin.at(size_t(body));
-    const b2PolygonShape shape = skinnedBox(x0 * s + o.x, x1 * s + o.x, y0 * s + o.y, y1 * s + o.y);
-    b2FixtureDef fd;
-    fd.shape = &shape;
-    fd.friction = float(friction);
-    fd.restitution = 0.0f;
-    fd.density = 0.0f;  // the body's mass is set explicitly
-    fd.filter.groupIndex = kRobotGroup;
-    fd.userData.pointer = uintptr_t(m->boxes.size() + 1);
-    m->boxes.push_back(m->bodies.at(size_t(body))->CreateFixture(&fd));
-    return int(m->boxes.size()) - 1;
+    return m->addBox(body, x0, x1, y0, y1, friction);
 }
-
 int SimWorld::addRevolute(int bodyA, int bodyB, const Eigen::Vector2d& anchor, double angleNow, double lower,
                           double upper, bool limit)
 {
-    b2Body* a = bodyA < 0 ? m->ground : m->bodies.at(size_t(bodyA));
-    b2Body* b = m->bodies.at(size_t(bodyB));
-    b2RevoluteJointDef def;
-    def.Initialize(a, b, b2Vec2(float(anchor.x() * m_scale), float(anchor.y() * m_scale)));
-    // Initialize() sets the reference to angle(B) - angle(A): the joint reads 0 now. Shift it to read angleNow.
-    def.referenceAngle = float(double(b->GetAngle()) - double(a->GetAngle()) - angleNow);
-    def.enableLimit = limit;
-    def.lowerAngle = float(lower);
-    def.upperAngle = float(upper);
-    def.enableMotor = false;
-    def.collideConnected = false;
-    m->joints.push_back(static_cast<b2RevoluteJoint*>(m->world.CreateJoint(&def)));
-    return int(m->joints.size()) - 1;
+    return m->addRevolute(bodyA, bodyB, anchor, angleNow, lower, upper, limit);
 }
-
-void SimWorld::setMotor(int joint, double speed, double maxTorque)
-{
-    b2RevoluteJoint* j = m->joints[size_t(joint)];
-    j->EnableMotor(true);
-    j->SetMotorSpeed(float(speed));
-    j->SetMaxMotorTorque(float(maxTorque * m_scale * m_scale));
-}
-
-double SimWorld::jointAngle(int joint) const { return m->joints[size_t(joint)]->GetJointAngle(); }
-double SimWorld::jointSpeed(int joint) const { return m->joints[size_t(joint)]->GetJointSpeed(); }
-double SimWorld::motorTorque(int joint) const
-{
-    return double(m->joints[size_t(joint)]->GetMotorTorque(float(1.0 / m_dt))) / (m_scale * m_scale);
-}
-
-void SimWorld::step() { m->world.Step(float(m_dt), m->velocityIterations, m->positionIterations); }
-void SimWorld::findContacts() { m->world.Step(0.0f, m->velocityIterations, m->positionIterations); }
-
-Eigen::Vector2d SimWorld::position(int body) const
-{
-    const b2Vec2 p = m->bodies[size_t(body)]->GetWorldPoint(m->origin[size_t(body)]);
-    return Eigen::Vector2d(p.x, p.y) / m_scale;
-}
-double SimWorld::angle(int body) const { return m->bodies[size_t(body)]->GetAngle(); }
-Eigen::Vector2d SimWorld::centreOfMass(int body) const
-{
-    const b2Vec2 p = m->bodies[size_t(body)]->GetWorldCenter();
-    return Eigen::Vector2d(p.x, p.y) / m_scale;
-}
-Eigen::Vector2d SimWorld::velocity(int body) const
-{
-    const b2Vec2 v = m->bodies[size_t(body)]->GetLinearVelocity();
-    return Eigen::Vector2d(v.x, v.y) / m_scale;
-}
-double SimWorld::angularVelocity(int body) const { return m->bodies[size_t(body)]->GetAngularVelocity(); }
-
+void SimWorld::setMotor(int joint, double speed, double maxTorque) { m->setMotor(joint, speed, maxTorque); }
+double SimWorld::jointAngle(int joint) const { return m->jointAngle(joint); }
+double SimWorld::jointSpeed(int joint) const { return m->jointSpeed(joint); }
+double SimWorld::motorTorque(int joint) const { return m->motorTorque(joint); }
+void SimWorld::step() { m->step(); }
+void SimWorld::findContacts() { m->findContacts(); }
+Eigen::Vector2d SimWorld::position(int body) const { return m->position(body); }
+double SimWorld::angle(int body) const { return m->angle(body); }
+Eigen::Vector2d SimWorld::centreOfMass(int body) const { return m->centreOfMass(body); }
+Eigen::Vector2d SimWorld::velocity(int body) const { return m->velocity(body); }
+double SimWorld::angularVelocity(int body) const { return m->angularVelocity(body); }
 Eigen::Vector2d SimWorld::worldPoint(int body, const Eigen::Vector2d& local) const
 {
-    const b2Vec2 o = m->origin[size_t(body)];
-    const b2Vec2 p = m->bodies[size_t(body)]->GetWorldPoint(
-        b2Vec2(float(local.x() * m_scale) + o.x, float(local.y() * m_scale) + o.y));
-    return Eigen::Vector2d(p.x, p.y) / m_scale;
+    return m->worldPoint(body, local);
 }
-
 Eigen::Vector2d SimWorld::localPoint(int body, const Eigen::Vector2d& world) const
 {
-    const b2Vec2 p =
-        m->bodies[size_t(body)]->GetLocalPoint(b2Vec2(float(world.x() * m_scale), float(world.y() * m_scale))) -
-        m->origin[size_t(body)];
-    return Eigen::Vector2d(p.x, p.y) / m_scale;
+    return m->localPoint(body, world);
 }
-
 void SimWorld::applyForce(int body, const Eigen::Vector2d& force, const Eigen::Vector2d& point)
 {
-    m->bodies[size_t(body)]->ApplyForce(b2Vec2(float(force.x() * m_scale), float(force.y() * m_scale)),
-                                        b2Vec2(float(point.x() * m_scale), float(point.y() * m_scale)), true);
+    m->applyForce(body, force, point);
 }
-
-int SimWorld::groundContacts(std::span<Contact> out) const
-{
-    int n = 0;
-    const double toNewtons = 1.0 / (m_dt * m_scale);  // impulse (kg unit/s) over the step, back to metres
-    for (b2Contact* c = m->world.GetContactList(); c; c = c->GetNext()) {
-        if (!c->IsTouching())
-            continue;
-        b2Fixture* fa = c->GetFixtureA();
-        b2Fixture* fb = c->GetFixtureB();
-        const bool groundIsA = fa->GetBody() == m->ground;
-        const bool groundIsB = fb->GetBody() == m->ground;
-        if (groundIsA == groundIsB)
-            continue;
-        b2Fixture* robot = groundIsA ? fb : fa;
-        const b2Manifold* mf = c->GetManifold();
-        b2WorldManifold wm;
-        c->GetWorldManifold(&wm);
-        // The impulses act on B along the normal (A to B) and its tangent cross(normal, 1).
-        const double sign = groundIsA ? 1.0 : -1.0;
-        const b2Vec2 normal = wm.normal;
-        const b2Vec2 tangent(normal.y, -normal.x);
-        for (int i = 0; i < mf->pointCount; ++i) {
-            if (n < int(out.size())) {
-                Contact& k = out[size_t(n)];
-                k.body = int(robot->GetBody()->GetUserData().pointer) - 1;
-                k.box = int(robot->GetUserData().pointer) - 1;
-                k.point = Eigen::Vector2d(wm.points[i].x, wm.points[i].y) / m_scale;
-                const double pn = mf->points[i].normalImpulse, pt = mf->points[i].tangentImpulse;
-                k.force =
-                    sign * toNewtons * Eigen::Vector2d(pn * normal.x + pt * tangent.x, pn * normal.y + pt * tangent.y);
-            }
-            ++n;
-        }
-    }
-    return n;
-}
+int SimWorld::groundContacts(std::span<Contact> out) const { return m->groundContacts(out); }
+QString SimWorld::warning() const { return m->warning(); }
 
 }  // namespace gs

@@ -1,12 +1,22 @@
 #pragma once
-// A planar rigid-body world in SI units over Box2D (2.4), which works in its own length units: every length goes in
-// multiplied by the length scale s, so gravity is s g, inertias s^2 I and torques s^2 tau; mass and time are not
-// scaled. Everything here takes and returns SI (m, kg, s, N, N m, rad); nothing outside core/sim sees Box2D.
+// A planar rigid-body world in SI units, over one of two engines (SimEngine, docs/simulation.md#engines); nothing
+// outside core/sim sees either engine's types. Everything here takes and returns SI (m, kg, s, N, N m, rad).
 //
-// Bodies carry the mass, centre of mass and rotational inertia they are given (their shapes have no density).
+// Box2D (2.4, simworldbox2d.cpp) works in its own length units: every length goes in multiplied by the length scale
+// s, so gravity is s g, inertias s^2 I and torques s^2 tau; mass and time are not scaled.
+//
+// MuJoCo (2.2, simworldmujoco.cpp) builds the same world as a sagittal ("boom") model: the plane's x, y are the
+// model's x and z, angles turn about the model's -y axis, and every body with no joint to a parent gets a planar
+// root (slide x, slide z, hinge), so nothing leaves the plane. The model is compiled (MJCF through a virtual file
+// system) at the first step, findContacts() or query: every add*() comes before. Its contacts are soft (a resting
+// body sinks by a fraction of a millimetre) and it ignores the length scale and the iteration counts.
+//
+// Box2D's bodies carry the mass, centre of mass and rotational inertia they are given (their shapes have no density).
 // Shapes are boxes whose outer surface lies exactly where asked: Box2D's polygon skin (b2_polygonRadius) is
 // taken off the box. All of the robot's shapes share one collision group, so they touch only the ground. At rest a
 // shape sinks into the ground by up to Box2D's linear slop (5 mm / s). Sleeping and continuous collision are off.
+
+#include "sim/simsettings.h"
 
 #include <Eigen/Core>
 
@@ -17,8 +27,11 @@ namespace gs {
 
 class SimWorld {
 public:
-    /// `gravity` m/s^2 (downward positive), `timeStep` s.
+    /// `gravity` m/s^2 (downward positive), `timeStep` s. Box2D.
     SimWorld(double lengthScale, double gravity, double timeStep, int velocityIterations, int positionIterations);
+    /// The same in the engine chosen.
+    SimWorld(SimEngine engine, double lengthScale, double gravity, double timeStep, int velocityIterations,
+             int positionIterations);
     ~SimWorld();
     SimWorld(const SimWorld&) = delete;
     SimWorld& operator=(const SimWorld&) = delete;
@@ -27,7 +40,11 @@ public:
     /// thicker than two skins; a resting contact sinks by about the slop.
     static double skin(double lengthScale);
     static double slop(double lengthScale);
+    /// The same for an engine: MuJoCo's boxes have no skin and it has no slop (0).
+    static double skin(SimEngine engine, double lengthScale);
+    static double slop(SimEngine engine, double lengthScale);
 
+    SimEngine engine() const { return m_engine; }
     double lengthScale() const { return m_scale; }
     double timeStep() const { return m_dt; }
 
@@ -45,6 +62,8 @@ public:
     /// Whether Box2D can take the body's mass data at this length scale: mass and inertia (and their inverses)
     /// finite and positive in float, the pose finite. addBody() throws std::invalid_argument otherwise.
     static bool representable(const BodySpec& spec, double lengthScale);
+    /// The same for an engine: MuJoCo's (double) mass and inertia must be finite and above its mjMINVAL (1e-15).
+    static bool representable(const BodySpec& spec, SimEngine engine, double lengthScale);
     /// A dynamic body; returns its index (0, 1, ...), which its contacts carry (Contact::body). Inside the engine
     /// the body's origin is its centre of mass (so Box2D is given the inertia about it and never subtracts m |c|^2
     /// in float); every point given or returned here is in the caller's frame, origin `position`.
@@ -88,9 +107,16 @@ public:
     /// Returns how many there are (more than out.size() are counted but not written). Allocates nothing.
     int groundContacts(std::span<Contact> out) const;
 
+    /// What the engine warned of since the world was made (MuJoCo: an unstable simulation, a full contact buffer),
+    /// empty when nothing; Box2D never warns.
+    QString warning() const;
+
+    /// The engine behind the world (simworldengine.h, core/sim's own).
+    struct Engine;
+
 private:
-    struct Impl;
-    std::unique_ptr<Impl> m;
+    std::unique_ptr<Engine> m;
+    SimEngine m_engine;
     double m_scale, m_dt;
 };
 
