@@ -45,6 +45,7 @@ gaitswarm_test(tst_sim LABELS fast SOURCES support/simwalks.h)
 gaitswarm_test(tst_tune LABELS slow)
 gaitswarm_test(tst_simverdict LABELS fast SOURCES support/simwalks.h)
 gaitswarm_test(tst_simrobust LABELS slow)
+gaitswarm_test(tst_simmujoco LABELS fast SOURCES support/simwalks.h)
 # The URDF import; the suite composes the URDF's own forward kinematics from urdfdom's model, so it links urdfdom.
 gaitswarm_test(tst_urdf LABELS fast LIBS PkgConfig::URDFDOM)
 gaitswarm_test(tst_protocols LABELS fast)

@@ -236,7 +236,7 @@ private:
             const ServoDrive drive =
                 servoDrive(target, speed, bot.jointAngle(j), bot.jointSpeed(j), m_settings.servo.positionGain,
                            m_settings.servo.velocityFeedforward, s.maxSpeed, s.stallTorque);
-            m_world.setMotor(bot.joint(j), drive.speed, drive.maxTorque);
+            m_world.setMotor(bot.joint(j), drive.speed, drive.maxTorque, s.stallTorque / s.maxSpeed);
         }
         m_world.step();
         const int touched = sense();

@@ -54,7 +54,11 @@ int SimWorld::addRevolute(int bodyA, int bodyB, const Eigen::Vector2d& anchor, d
 {
     return m->addRevolute(bodyA, bodyB, anchor, angleNow, lower, upper, limit);
 }
-void SimWorld::setMotor(int joint, double speed, double maxTorque) { m->setMotor(joint, speed, maxTorque); }
+void SimWorld::setMotor(int joint, double speed, double maxTorque) { m->setMotor(joint, speed, maxTorque, 0.0); }
+void SimWorld::setMotor(int joint, double speed, double maxTorque, double damping)
+{
+    m->setMotor(joint, speed, maxTorque, damping);
+}
 double SimWorld::jointAngle(int joint) const { return m->jointAngle(joint); }
 double SimWorld::jointSpeed(int joint) const { return m->jointSpeed(joint); }
 double SimWorld::motorTorque(int joint) const { return m->motorTorque(joint); }

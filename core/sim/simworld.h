@@ -9,7 +9,7 @@
 // model's x and z, angles turn about the model's -y axis, and every body with no joint to a parent gets a planar
 // root (slide x, slide z, hinge), so nothing leaves the plane. The model is compiled (MJCF through a virtual file
 // system) at the first step, findContacts() or query: every add*() comes before. Its contacts are soft (a resting
-// body sinks by a fraction of a millimetre) and it ignores the length scale and the iteration counts.
+// body sinks by under a micrometre) and it ignores the length scale and the iteration counts.
 //
 // Box2D's bodies carry the mass, centre of mass and rotational inertia they are given (their shapes have no density).
 // Shapes are boxes whose outer surface lies exactly where asked: Box2D's polygon skin (b2_polygonRadius) is
@@ -78,6 +78,10 @@ public:
                     bool limit);
     /// Drives the joint toward `speed` (rad/s, B relative to A) with at most `maxTorque` (N m).
     void setMotor(int joint, double speed, double maxTorque);
+    /// The same for a servo of damping D (N m s/rad, servomodel.h): MuJoCo's motor is the damper D (speed - w) at
+    /// the step's end, at most maxTorque; without D it takes maxTorque / |speed - w| (the servo's D while it is not
+    /// at its stall torque). Box2D's motor needs no D.
+    void setMotor(int joint, double speed, double maxTorque, double damping);
     double jointAngle(int joint) const;   ///< rad
     double jointSpeed(int joint) const;   ///< rad/s
     double motorTorque(int joint) const;  ///< N m the motor applied over the last step (on B, about +z)

@@ -57,7 +57,7 @@ public:
     int addBox(int body, double x0, double x1, double y0, double y1, double friction) override;
     int addRevolute(int bodyA, int bodyB, const Eigen::Vector2d& anchor, double angleNow, double lower, double upper,
                     bool limit) override;
-    void setMotor(int joint, double speed, double maxTorque) override;
+    void setMotor(int joint, double speed, double maxTorque, double damping) override;
     double jointAngle(int joint) override { return joints[size_t(joint)]->GetJointAngle(); }
     double jointSpeed(int joint) override { return joints[size_t(joint)]->GetJointSpeed(); }
     double motorTorque(int joint) override;
@@ -174,7 +174,7 @@ int Box2DEngine::addRevolute(int bodyA, int bodyB, const Eigen::Vector2d& anchor
     return int(joints.size()) - 1;
 }
 
-void Box2DEngine::setMotor(int joint, double speed, double maxTorque)
+void Box2DEngine::setMotor(int joint, double speed, double maxTorque, double /*damping*/)
 {
     b2RevoluteJoint* j = joints[size_t(joint)];
     j->EnableMotor(true);

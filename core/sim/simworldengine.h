@@ -15,7 +15,8 @@ struct SimWorld::Engine {
     virtual int addBox(int body, double x0, double x1, double y0, double y1, double friction) = 0;
     virtual int addRevolute(int bodyA, int bodyB, const Eigen::Vector2d& anchor, double angleNow, double lower,
                             double upper, bool limit) = 0;
-    virtual void setMotor(int joint, double speed, double maxTorque) = 0;
+    /// `damping` 0: not given (SimWorld::setMotor).
+    virtual void setMotor(int joint, double speed, double maxTorque, double damping) = 0;
     virtual double jointAngle(int joint) = 0;
     virtual double jointSpeed(int joint) = 0;
     virtual double motorTorque(int joint) = 0;

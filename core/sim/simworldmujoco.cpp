@@ -119,19 +119,18 @@ public:
         m_bodies[size_t(bodyB)].parentJoint = int(m_joints.size()) - 1;
         return int(m_joints.size()) - 1;
     }
-    void setMotor(int joint, double speed, double maxTorque) override
+    void setMotor(int joint, double speed, double maxTorque, double damping) override
     {
         Joint& j = m_joints[size_t(joint)];
         ready();
-        // "Reach `speed` with at most maxTorque": an implicit damper c (speed - w_end), c = maxTorque / |speed - w|
-        // at the step's start. The servo law's maxTorque is min(stall, D |speed - w|), so c is the servo's D while
-        // it is not at its stall torque and the torque is then D (w_free - w) evaluated at the step's end: stable at
-        // any step, never past `speed`.
+        // "Reach `speed` with at most maxTorque" as the servo's damper c (speed - w_end), solved implicitly, c its D
+        // (or maxTorque / |speed - w| at the step's start, which is D while the servo is not at its stall torque):
+        // stable at any step, never past `speed`. step() bounds it by maxTorque.
         const double gap = speed - m_data->qvel[j.dof];
         j.motor = true;
         j.speed = speed;
         j.maxTorque = maxTorque;
-        j.damping = gap != 0.0 ? maxTorque / std::abs(gap) : 0.0;
+        j.damping = damping > 0.0 ? damping : gap != 0.0 ? maxTorque / std::abs(gap) : 0.0;
         j.boundTorque = gap > 0.0 ? maxTorque : gap < 0.0 ? -maxTorque : 0.0;
     }
     double jointAngle(int joint) override { return ready(), m_data->qpos[m_joints[size_t(joint)].qpos]; }
@@ -228,6 +227,7 @@ private:
     std::vector<Box> m_boxes;
     std::vector<Joint> m_joints;
     std::vector<mjtNum> m_saved;   ///< qpos, qvel and the solver's warm start at the step's start
+    std::vector<mjtNum> m_M0;      ///< each dof's compiled diagonal inertia, no armature (we add none)
     std::vector<int> m_boxOfGeom;  ///< per MuJoCo geom, our box, -1 for the ground
     int m_groundGeom = -1;
     mjModel* m_model = nullptr;
@@ -286,7 +286,8 @@ std::string MujocoEngine::xml() const
     o.imbue(std::locale::classic());
     o.precision(17);
     o << "<mujoco model=\"gaitswarm\">\n<compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
-    o << "<option timestep=\"" << m_dt << "\" gravity=\"0 0 " << -m_gravity << "\" integrator=\"Euler\"/>\n";
+    o << "<option timestep=\"" << m_dt << "\" gravity=\"0 0 " << -m_gravity
+      << "\" integrator=\"Euler\" cone=\"elliptic\" impratio=\"10\"/>\n";
     o << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << 4 * kMaxContacts << "\"/>\n";
     o << "<default><geom solref=\"" << kContactTimeConstant << " 1\" condim=\"3\"/></default>\n<worldbody>\n";
     o << "<geom name=\"ground\" type=\"plane\" size=\"0 0 1\" friction=\"" << m_groundFriction
@@ -329,6 +330,7 @@ void MujocoEngine::build()
         j.qpos = m_model->jnt_qposadr[id];
         j.dof = m_model->jnt_dofadr[id];
     }
+    m_M0.assign(m_model->dof_M0, m_model->dof_M0 + m_model->nv);
     m_groundGeom = mj_name2id(m_model, mjOBJ_GEOM, "ground");
     m_boxOfGeom.assign(size_t(m_model->ngeom), -1);
     for (size_t k = 0; k < m_boxes.size(); ++k)
@@ -381,6 +383,8 @@ void MujocoEngine::step()
             const bool damper = j.motor && !j.atBound;
             const double w = m_saved[size_t(nq + j.dof)];
             m_model->dof_armature[j.dof] = damper ? m_dt * j.damping : 0.0;
+            // A "simple" body's mass matrix is the constant dof_M0 (its armature included when it was compiled).
+            m_model->dof_M0[j.dof] = m_M0[size_t(j.dof)] + m_model->dof_armature[j.dof];
             m_data->qfrc_applied[j.dof] = !j.motor ? 0.0 : damper ? j.damping * (j.speed - w) : j.boundTorque;
         }
         mj_step(m_model, m_data);  // the contacts and forces of the step's start, the state of its end
