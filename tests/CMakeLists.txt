@@ -46,6 +46,13 @@ gaitswarm_test(tst_tune LABELS slow)
 gaitswarm_test(tst_simverdict LABELS fast SOURCES support/simwalks.h)
 gaitswarm_test(tst_simrobust LABELS slow)
 gaitswarm_test(tst_simmujoco LABELS fast SOURCES support/simwalks.h)
+# The robustness suite again in MuJoCo's sagittal world (the same source, the engine chosen by a definition).
+qt_add_executable(tst_simrobust_mujoco tst_simrobust.cpp)
+target_link_libraries(tst_simrobust_mujoco PRIVATE gaitswarm_core Qt6::Test gaitswarm_warnings)
+target_include_directories(tst_simrobust_mujoco PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tst_simrobust_mujoco PRIVATE GAITSWARM_SIM_MUJOCO=1)
+add_test(NAME tst_simrobust_mujoco COMMAND tst_simrobust_mujoco)
+set_tests_properties(tst_simrobust_mujoco PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS slow TIMEOUT 600)
 # The URDF import; the suite composes the URDF's own forward kinematics from urdfdom's model, so it links urdfdom.
 gaitswarm_test(tst_urdf LABELS fast LIBS PkgConfig::URDFDOM)
 gaitswarm_test(tst_protocols LABELS fast)

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <stdexcept>
 
 using namespace gs;
 using namespace gs::test;
@@ -400,6 +401,34 @@ private Q_SLOTS:
         const SimResult a = simulate(g, s), b = simulate(g, s);
         QCOMPARE(simToCsv(a), simToCsv(b));
         QCOMPARE(simSettingsToJson(a.settings).value(QLatin1String("engine")).toString(), QStringLiteral("mujoco"));
+    }
+
+    /// MuJoCo's failures are values: a model it refuses is an exception with its message (simulateGait returns it
+    /// as an error), a step that goes unstable is the world's warning, and nothing exits the process.
+    void mujocoErrorsAreValues()
+    {
+        SimWorld bad(SimEngine::MuJoCo, 10.0, kG, 0.0005, 8, 3);
+        SimWorld::BodySpec spec;
+        spec.mass = 1.0;
+        spec.inertia = 1e-3;
+        const int body = bad.addBody(spec);
+        bad.addRevolute(-1, body, {0.0, 0.0}, 0.0, 1.0, -1.0, true);  // a range upside down
+        try {
+            bad.step();
+            QFAIL("MuJoCo took a joint range of [1, -1]");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString::fromUtf8(e.what()).startsWith(QLatin1String("SimWorld: MuJoCo refused the model: ")),
+                     e.what());
+        }
+        SimWorld w(SimEngine::MuJoCo, 10.0, kG, 0.0005, 8, 3);
+        w.addGround(-5.0, 5.0, 0.8);
+        const int block = addBlock(w, 1.0, 0.0, 0.8);
+        w.step();
+        QVERIFY(w.warning().isEmpty());
+        w.applyForce(block, {std::nan(""), 0.0}, w.centreOfMass(block));
+        w.step();
+        QVERIFY2(w.warning().contains(QLatin1String("unstable")), qPrintable(w.warning()));
+        QVERIFY(w.position(block).allFinite());  // MuJoCo reset its state
     }
 
     /// sim.engine is a field: named in a refusal, read from its name.

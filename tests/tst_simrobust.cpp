@@ -2,6 +2,7 @@
 // range edges (min, max, just inside each; for a centre of mass its segment's edges too) and 1000 seeded random
 // valid robots play a short piece of the built-in walk (0.1 s settling and 0.4 s of the first step): each either is
 // refused when read, with its field named, or simulates to a verdict of six checks with finite values.
+// Built twice: tst_simrobust in Box2D, tst_simrobust_mujoco (GAITSWARM_SIM_MUJOCO) in MuJoCo's sagittal world.
 
 #include "gait/gaitgenerator.h"
 #include "io/projectfile.h"
@@ -49,13 +50,16 @@ SimSettings shortSettings()
 {
     SimSettings s;
     s.settleTime = 0.1;
+#ifdef GAITSWARM_SIM_MUJOCO
+    s.engine = SimEngine::MuJoCo;
+#endif
     return s;
 }
 
 /// Reads the robot as a file would be read (written, then parsed: every rule of the reader), and when it reads,
 /// simulates it. Returns an empty string when it behaved: refused with its field named, or simulated to a verdict.
 QString readAndSimulate(const RobotDescription& robot, const QString& field, bool* loaded = nullptr,
-                        bool* fell = nullptr)
+                        bool* fell = nullptr, bool* unstable = nullptr)
 {
     const RobotLoad l = parseRobot(QJsonDocument(robotToJson(robot)).toJson(), QStringLiteral("edge.json"));
     if (loaded)
@@ -69,6 +73,17 @@ QString readAndSimulate(const RobotDescription& robot, const QString& field, boo
     Gait g = shortWalk();
     g.robot = *l.robot;
     const SimOutcome o = simulateGait(g, shortSettings());
+#ifdef GAITSWARM_SIM_MUJOCO
+    // MuJoCo refuses a robot its steps cannot integrate (an acceleration past its 1e10 sanity bound, a body of grams
+    // under a tonne), naming what happened: a refusal, not an abort.
+    if (!o.result && o.error.startsWith(QLatin1String("sim.engine = mujoco: MuJoCo at "))) {
+        if (unstable)
+            *unstable = true;
+        return QString();
+    }
+#else
+    (void)unstable;
+#endif
     if (!o.result)
         return QStringLiteral("read but not simulated: %1").arg(o.error);
     const SimReport& r = o.result->report;
@@ -243,7 +258,7 @@ private Q_SLOTS:
     void randomValidRobotsSimulate()
     {
         std::mt19937 rng(16);
-        int fell = 0;
+        int fell = 0, unstable = 0;
         for (int i = 0; i < 1000; ++i) {
             const RobotDescription r = randomRobot(rng);
             const FieldErrors errors = validate(r);
@@ -252,12 +267,13 @@ private Q_SLOTS:
                                                     .arg(errors.empty() ? QString() : errors[0].path,
                                                          errors.empty() ? QString() : errors[0].value,
                                                          errors.empty() ? QString() : errors[0].reason)));
-            bool loaded = false, down = false;
-            const QString problem = readAndSimulate(r, QString(), &loaded, &down);
+            bool loaded = false, down = false, refused = false;
+            const QString problem = readAndSimulate(r, QString(), &loaded, &down, &refused);
             QVERIFY2(loaded && problem.isEmpty(), qPrintable(QStringLiteral("robot %1: %2").arg(i).arg(problem)));
             fell += down ? 1 : 0;
+            unstable += refused ? 1 : 0;
         }
-        qInfo("%d of 1000 random robots fell in the short walk", fell);
+        qInfo("%d of 1000 random robots fell in the short walk, %d the engine refused as unstable", fell, unstable);
     }
 };
 

@@ -207,6 +207,8 @@ public:
         finish();
     }
 
+    QString engineWarning() const { return m_world.warning(); }
+
 private:
     long long frameStep(int i) const
     {
@@ -519,6 +521,11 @@ SimOutcome simulateGait(const Gait& gait, const SimSettings& settings, const Sim
     try {
         Run run(gait, settings, res);
         run.run(control);
+        // An engine that went unstable (and reset itself) or ran out of contact buffer gave no honest walk.
+        if (const QString w = run.engineWarning(); !w.isEmpty()) {
+            out.error = QStringLiteral("sim.engine = %1: %2").arg(simEngineName(settings.engine), w);
+            return out;
+        }
     } catch (const std::exception& e) {  // an engine that refused the model or failed in a step (simworld.h)
         out.error =
             QStringLiteral("sim.engine = %1: %2").arg(simEngineName(settings.engine), QString::fromUtf8(e.what()));
