@@ -134,6 +134,16 @@ void TestUrdfCli::aFullSizeRobotGetsAWalkSizedToIt()
     QVERIFY(std::abs(gait.value("step_length").toDouble() - 0.04 * l) < 1e-9);
     QVERIFY(std::abs(gait.value("com_height").toDouble() - 0.145 * l) < 1e-9);
     QVERIFY(std::abs(gait.value("period").toDouble() - 0.8 * std::sqrt(l)) < 1e-9);
+    // The built-in walk's values given explicitly: nothing converges, and a hint says which setting is off.
+    const Run built = cli({"gait", "--robot", robot, "--steps", "1", "--step-length", "0.04", "--com-height", "0.145",
+                           "--out", dir.filePath("b.json")});
+    QCOMPARE(built.exitCode, 1);
+    QVERIFY2(built.out.contains("hint        settings far from the built-in walk's proportions for this robot (leg "
+                                "length 0.92 m") &&
+                 built.out.contains("com_height 0.145 is 0.147 x the standing COM height, the built-in walk's 0.91 x "
+                                    "(likely too small); step_length 0.04 is 0.0435 x the leg length"),
+             qPrintable(built.out));
+    QVERIFY(!g.out.contains("hint"));
     // An option given wins over the sized value.
     const Run given = cli({"gait", "--robot", robot, "--steps", "1", "--step-length", "0.1", "--out",
                            dir.filePath("v.json"), "--save-project", project});

@@ -11,6 +11,7 @@
 #include "io/gaitcheck.h"
 #include "io/gaitfile.h"
 #include "io/projectfile.h"
+#include "io/projectsizing.h"
 #include "io/robotfile.h"
 #include "kinematics/modelfactory.h"
 
@@ -110,6 +111,37 @@ Gait generate(const Project& pr)
         throw BadInput{o.error};
     return std::move(*o.gait);
 }
+
+/// What `gait` prints once the files are written: the sizing, the quality report (or its JSON), a hint when the walk
+/// converges on few frames (which setting is likely wrong for this robot), the files.
+void printGaitResult(const QCommandLineParser& p, const Project& pr, const Gait& g, const QString& sized)
+{
+    const QString out = p.value(QStringLiteral("out"));
+    const QString suffix = QFileInfo(out).suffix().toLower();
+    QTextStream o(stdout);
+    // A walk that converges on few frames: which setting is likely wrong for this robot.
+    const QString hint =
+        2 * g.quality.framesNotConverged > g.quality.frames ? sizingHint(pr.robot, pr.gait) : QString();
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonObject j = qualityToJson(g.quality);
+        if (!hint.isEmpty())
+            j.insert(QStringLiteral("hint"), hint);
+        j.insert(QStringLiteral("file"), out);
+        if (!sized.isEmpty())
+            j.insert(QStringLiteral("sized"), sized);
+        o << QJsonDocument(j).toJson(QJsonDocument::Compact) << '\n';
+    } else {
+        if (!sized.isEmpty())
+            o << "sized       " << sized << " (options given override them)\n";
+        o << gaitReportText(g);
+        if (!hint.isEmpty())
+            o << "hint        " << hint << '\n';
+        o << "written     " << out
+          << (suffix == QLatin1String("csv") ? QStringLiteral(" and %1.quality.json").arg(out) : QString()) << '\n';
+        if (p.isSet(QStringLiteral("save-project")))
+            o << "project     " << p.value(QStringLiteral("save-project")) << '\n';
+    }
+}
 }  // namespace
 
 int runGait(const QStringList& arguments)
@@ -172,21 +204,7 @@ int runGait(const QStringList& arguments)
                          QJsonDocument(projectToJson(pr)).toJson(QJsonDocument::Indented)});
     if (const QString e = writeFilesAtomically(files); !e.isEmpty())
         throw BadInput{e};
-    QTextStream o(stdout);
-    if (p.isSet(QStringLiteral("json"))) {
-        QJsonObject j = qualityToJson(g.quality);
-        j.insert(QStringLiteral("file"), out);
-        if (!sized.isEmpty())
-            j.insert(QStringLiteral("sized"), sized);
-        o << QJsonDocument(j).toJson(QJsonDocument::Compact) << '\n';
-    } else {
-        if (!sized.isEmpty())
-            o << "sized       " << sized << " (options given override them)\n";
-        o << gaitReportText(g) << "written     " << out
-          << (suffix == QLatin1String("csv") ? QStringLiteral(" and %1.quality.json").arg(out) : QString()) << '\n';
-        if (p.isSet(QStringLiteral("save-project")))
-            o << "project     " << p.value(QStringLiteral("save-project")) << '\n';
-    }
+    printGaitResult(p, pr, g, sized);
     return g.quality.ok() && !g.cancelled ? ExitConverged : ExitNotConverged;
 }
 

@@ -72,4 +72,46 @@ SizedProject projectSizedTo(const RobotDescription& robot)
     return out;
 }
 
+QString sizingHint(const RobotDescription& robot, const GaitParameters& gait)
+{
+    const RobotDescription reference = defaultRobot();
+    if (robot.type != RobotType::Biped || !(legLength(robot.biped) > 0.0))
+        return QString();
+    const GaitParameters built = defaultProject().gait;
+    const double leg = legLength(robot.biped), leg0 = legLength(reference.biped);
+    const double standing = standingComHeight(robot), standing0 = standingComHeight(reference);
+    struct Proportion {
+        const char* field;
+        double value, of, builtValue, builtOf;
+        const char* what;
+    };
+    const Proportion all[] = {
+        {"com_height", gait.comHeight, standing, built.comHeight, standing0, "the standing COM height"},
+        {"step_length", gait.stepLength, leg, built.stepLength, leg0, "the leg length"},
+        {"lift_height", gait.liftHeight, leg, built.liftHeight, leg0, "the leg length"},
+        {"period", gait.period, std::sqrt(leg / gait.gravity), built.period, std::sqrt(leg0 / built.gravity),
+         "sqrt(leg length / g)"},
+    };
+    QStringList out;
+    for (const Proportion& p : all) {
+        const double mine = p.value / p.of, theirs = p.builtValue / p.builtOf;
+        if (mine > 1.5 * theirs || mine < theirs / 1.5)
+            out << QStringLiteral("%1 %2 is %3 x %4, the built-in walk's %5 x (likely too %6)")
+                       .arg(QLatin1String(p.field))
+                       .arg(p.value, 0, 'g', 4)
+                       .arg(mine, 0, 'g', 3)
+                       .arg(QLatin1String(p.what))
+                       .arg(theirs, 0, 'g', 3)
+                       .arg(mine > theirs ? QStringLiteral("large") : QStringLiteral("small"));
+    }
+    if (out.isEmpty())
+        return QString();
+    return QStringLiteral("settings far from the built-in walk's proportions for this robot (leg length %1 m, "
+                          "standing COM height %2 m): %3; without those options `gait --robot` sizes them to the "
+                          "robot (docs/project-file.md)")
+        .arg(leg, 0, 'g', 4)
+        .arg(standing, 0, 'g', 4)
+        .arg(out.join(QStringLiteral("; ")));
+}
+
 }  // namespace gs

@@ -24,4 +24,10 @@ double legLength(const BipedDescription& b);
 /// robot's leg length, gets them unchanged (and no note).
 SizedProject projectSizedTo(const RobotDescription& robot);
 
+/// For a walk that converges on few frames: the settings whose proportion to `robot` (step length and lift height
+/// to the leg length, COM height to the standing COM height, period to sqrt(leg length / g)) differs from the
+/// built-in walk's to the built-in robot by more than half, each with both proportions. Empty when none does (or
+/// the robot is not a biped).
+QString sizingHint(const RobotDescription& robot, const GaitParameters& gait);
+
 }  // namespace gs
