@@ -518,14 +518,24 @@ private Q_SLOTS:
         QVERIFY2(differ > 1000, qPrintable(QString::number(differ)));  // the green ghost of the simulated robot
     }
 
+    void withoutADisplayItSaysSo_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addRow("no options") << QStringList{};
+        // Options that only begin like -h, --help or --screenshot are not they (the window needs a display).
+        QTest::addRow("-hx") << QStringList{QStringLiteral("-hx")};
+        QTest::addRow("--helpful") << QStringList{QStringLiteral("--helpful")};
+        QTest::addRow("--screenshots") << QStringList{QStringLiteral("--screenshots")};
+    }
     void withoutADisplayItSaysSo()
     {
+        QFETCH(QStringList, args);
         QProcess run;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         for (const char* v : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
             env.remove(QLatin1String(v));
         run.setProcessEnvironment(env);
-        run.start(QStringLiteral(GAITSWARM_DESIGNER), {});
+        run.start(QStringLiteral(GAITSWARM_DESIGNER), args);
         QVERIFY(run.waitForFinished(30000));
         QCOMPARE(run.exitStatus(), QProcess::NormalExit);
         QCOMPARE(run.exitCode(), 2);

@@ -18,8 +18,9 @@ namespace {
 
 bool hasArgument(int argc, char* argv[], const char* name)
 {
-    for (int i = 1; i < argc; ++i)
-        if (std::strcmp(argv[i], name) == 0 || std::strncmp(argv[i], name, std::strlen(name)) == 0)
+    const size_t n = std::strlen(name);
+    for (int i = 1; i < argc; ++i)  // the option itself, or its --name=value form; never a longer option ("-hx")
+        if (std::strncmp(argv[i], name, n) == 0 && (argv[i][n] == '\0' || argv[i][n] == '='))
             return true;
     return false;
 }
@@ -40,9 +41,9 @@ int main(int argc, char* argv[])
     if (!screenshot && !platformGiven && qEnvironmentVariableIsEmpty("DISPLAY") &&
         qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") && !hasArgument(argc, argv, "--help") &&
         !hasArgument(argc, argv, "-h") && !hasArgument(argc, argv, "--version")) {
-        std::fputs("gaitswarm: no display to open the window on (DISPLAY and WAYLAND_DISPLAY are not set): "
-                   "render it with --screenshot FILE.png, or use gaitswarm-cli\n",
-                   stderr);
+        QTextStream(gs::terminal(stderr))
+            << "gaitswarm: no display to open the window on (DISPLAY and WAYLAND_DISPLAY "
+               "are not set): render it with --screenshot FILE.png, or use gaitswarm-cli\n";
         return 2;
     }
     if (screenshot && !platformGiven)
