@@ -10,7 +10,7 @@
 // Revision it was computed from, which the owner checks against its own before it accepts anything (revision.h).
 // Needs no QtGui: the CLI, tests and the designer share it.
 //
-// Adding a lane (for example the tuner's):
+// Adding a lane (the solve, walk, physics and tuning lanes of core/jobs are made this way):
 //   1. A subclass with a start(Revision from, <inputs by value>) that returns `launch(from, work)`. `work(ticket,
 //      stop)` runs on the lane's pool: it passes `stop` to the core's long call, reports progress with
 //      post(ticket, [..]{ Q_EMIT progress(ticket, ...); }) and its result, once, with

@@ -1,6 +1,7 @@
 #pragma once
-// A tuning run's report, as `gaitswarm-cli tune` prints it (text, or one JSON object with --json) and the designer
-// shows it: the tuned walk against the walk it started from, side by side (docs/tuning.md).
+// A tuning run's report, as `gaitswarm-cli tune` prints it (text, or one JSON object with --json): the tuned walk
+// against the walk it started from, side by side (docs/tuning.md). The designer's tuning dialog lays the same
+// TuneResult out in a table of its own (widgets/tunedialog.cpp) and takes scoreUnit() from here.
 
 #include "tune/tuner.h"
 

@@ -88,7 +88,7 @@ struct TuneSettings {
 /// The gait fields a tuning run may vary: every Real field of the gait table but the solver's weights and the
 /// reporting threshold. Paths as in the project file ("gait.period").
 std::vector<QString> tunableGaitFields();
-/// "gait.step_length", "step_length", "gait.torso_pitch" (the spelling of gait.torso_pitch_deg) -> the
+/// "gait.step_length", "step_length", "gait.torso_pitch" (a shorter spelling of gait.torso_pitch_deg) -> the
 /// canonical path, or nothing when it is not a tunable gait field.
 std::optional<QString> canonicalTunePath(const QString& name);
 /// The field's default search range for this robot and walk, file units, inside the field's allowed range
