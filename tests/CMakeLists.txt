@@ -76,6 +76,11 @@ add_test(NAME core_layers
          COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DLAYERS=${_layers}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layers.cmake)
 set_tests_properties(core_layers PROPERTIES LABELS fast)
+# What the programs print goes through app/terminal (a control character from input shown escaped).
+add_test(NAME app_prints_through_terminal
+         COMMAND ${CMAKE_COMMAND} -DAPP_DIR=${PROJECT_SOURCE_DIR}/app
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_app_prints_through_terminal.cmake)
+set_tests_properties(app_prints_through_terminal PROPERTIES LABELS fast)
 
 # The renderer links the widgets library (Qt Gui), so its suite does too.
 gaitswarm_test(tst_render LABELS cli gui LIBS gaitswarm_widgets)

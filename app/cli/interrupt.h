@@ -1,12 +1,15 @@
 #pragma once
-// Ctrl-C for long CLI work: while an Interrupt lives, SIGINT requests a stop on its stop token (a watcher thread
-// polls a flag the handler sets every 20 ms, so a long single solve stops too: the swarm polls the token), and
-// progress lines go to stderr at a steady interval (GAITSWARM_PROGRESS_MS, default 1000 ms; the tests use less).
+// Ctrl-C for the CLI, the one mechanism: while an Interrupt lives, SIGINT requests a stop on its stop token and
+// calls its `onInterrupt` once. The handler only sets a flag and writes a byte to a pipe (both async-signal-safe); a
+// watcher thread wakes on the byte at once, so a long single solve stops too (the swarm polls the token) and the
+// stream's emergency stop leaves without delay (its callback posts it to the event loop). Progress lines go to
+// stderr at a steady interval (GAITSWARM_PROGRESS_MS, default 1000 ms; the tests use less).
 
 #include <QElapsedTimer>
 #include <QString>
 
 #include <csignal>
+#include <functional>
 #include <stop_token>
 #include <thread>
 
@@ -14,8 +17,9 @@ namespace gs::cli {
 
 class Interrupt {
 public:
-    /// `hint` ends each progress line: what Ctrl-C does ("Ctrl-C cancels, writing nothing").
-    explicit Interrupt(QString hint);
+    /// `hint` ends each progress line: what Ctrl-C does ("Ctrl-C cancels, writing nothing"). `onInterrupt`, when
+    /// given, runs once on the watcher thread when Ctrl-C arrives (post to the event loop from it).
+    explicit Interrupt(QString hint, std::function<void()> onInterrupt = {});
     ~Interrupt();  ///< restores the previous SIGINT handling
     Interrupt(const Interrupt&) = delete;
     Interrupt& operator=(const Interrupt&) = delete;
@@ -35,6 +39,8 @@ private:
     QElapsedTimer m_clock;
     qint64 m_shownAt = 0, m_interval = 1000;
     QString m_hint;
+    std::function<void()> m_onInterrupt;
+    int m_pipe[2] = {-1, -1};  ///< the handler writes to [1], the watcher waits on [0]
 };
 
 }  // namespace gs::cli

@@ -1,5 +1,6 @@
 #include "cli/streamcommand.h"
 
+#include "cli/interrupt.h"
 #include "cli/linkoptions.h"
 #include "io/gaitfile.h"
 #include "link/dryrun.h"
@@ -10,36 +11,22 @@
 
 #include <QCoreApplication>
 #include <QEventLoop>
-#include <QSocketNotifier>
 #include <QTextStream>
-
-#include <csignal>
-#include <sys/socket.h>
-#include <unistd.h>
 
 namespace gs::cli {
 
 namespace {
-int g_sigintFd = -1;  ///< write end of the self-pipe the SIGINT handler writes to
-
-extern "C" void onSigint(int)
-{
-    const char c = 1;
-    if (g_sigintFd >= 0) [[maybe_unused]]
-        const ssize_t n = ::write(g_sigintFd, &c, 1);
-}
 
 const QStringList kProtocols = {QStringLiteral("ssc32"), QStringLiteral("dxl1"), QStringLiteral("dxl2"),
                                 QStringLiteral("maestro"), QStringLiteral("text")};
 
-int dumpFrames(const LinkSettings& s, const LinkTrack& track, const PlayOptions& o)
+int dumpFrames(const LinkSettings& s, const ServoTable& table, const LinkTrack& track, const PlayOptions& o)
 {
-    const ServoTableBuild b = ServoTable::build(s.robot, s.protocol);
     QTextStream out(terminal(stdout));
     QTextStream err(terminal(stderr));
     long long k = 0;
     // Printed as made: a --loop of a million keeps nothing per frame.
-    const DryRun d = dryRun(*b.table, track, o, s.maestroMultipleTargets, [&](const DryRunFrame& f) {
+    const DryRun d = dryRun(table, track, o, s.maestroMultipleTargets, [&](const DryRunFrame& f) {
         out << QString::number(f.timeS, 'f', 4) << ' ' << f.bytes.toHex(' ').toUpper() << '\n';
         if (f.verdict != MotionGuard::Verdict::Sent)
             err << "frame " << k << ": " << f.reason << '\n';
@@ -118,8 +105,9 @@ int runStream(const QStringList& arguments)
     if (p.isSet(QStringLiteral("loop")))
         o.loops = int(parseInteger(QStringLiteral("loop"), p.value(QStringLiteral("loop")), 1, 1000000));
     const LinkTrack track = trackFromGait(*g.gait);
+    const ServoTableBuild table = ServoTable::build(robot, s.protocol);  // linkSettingsFrom() checked that it builds
     for (size_t k = 0; k < track.poses.size(); ++k)
-        if (track.poses[k].size() != ServoTable::build(robot, s.protocol).table->dof())
+        if (track.poses[k].size() != table.table->dof())
             throw BadInput{QStringLiteral("%1: frame %2 has %3 angles, the robot %4 has a different joint count")
                                .arg(p.value(QStringLiteral("gait")))
                                .arg(k)
@@ -130,12 +118,11 @@ int runStream(const QStringList& arguments)
     const QualityReport& q = g.gait->quality;
     const StreamCheck check{p.isSet(QStringLiteral("force")), s.baud > 0 ? s.baud : protocolDefaultBaud(s.protocol),
                             s.maestroMultipleTargets};
-    if (const QString e = streamRefusal(*g.gait, track, *ServoTable::build(robot, s.protocol).table, o, check,
-                                        p.value(QStringLiteral("gait")));
+    if (const QString e = streamRefusal(*g.gait, track, *table.table, o, check, p.value(QStringLiteral("gait")));
         !e.isEmpty())
         throw BadInput{e};
     if (dry)
-        return dumpFrames(s, track, o);
+        return dumpFrames(s, *table.table, track, o);
     if (!q.ok())
         QTextStream(terminal(stderr)) << QStringLiteral(
                                              "--force: streaming a flagged gait (%1 frames not converged, %2 "
@@ -153,27 +140,20 @@ int runStream(const QStringList& arguments)
         err << "gaitswarm-cli: " << e << '\n';
         return ExitNotConverged;
     }
-    // Ctrl-C: an emergency stop, handled in the event loop (the signal handler only writes a byte).
-    int fds[2];
-    if (::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) != 0)
-        throw BadInput{QStringLiteral("cannot set up the Ctrl-C handler")};
-    g_sigintFd = fds[0];
-    QSocketNotifier sigint(fds[1], QSocketNotifier::Read);
+    // Ctrl-C: an emergency stop, posted to the event loop (cli/interrupt.h).
     bool interrupted = false;
-    QObject::connect(&sigint, &QSocketNotifier::activated, &link, [&] {
-        char c;
-        [[maybe_unused]] const ssize_t n = ::read(fds[1], &c, 1);
-        if (!interrupted) {
-            interrupted = true;
-            err << "Ctrl-C: emergency stop\n";
-            link.emergencyStop();
-        }
+    const Interrupt ctrlC(QStringLiteral("Ctrl-C is an emergency stop"), [&] {
+        QMetaObject::invokeMethod(
+            &link,
+            [&] {
+                if (!interrupted) {
+                    interrupted = true;
+                    err << "Ctrl-C: emergency stop\n";
+                    link.emergencyStop();
+                }
+            },
+            Qt::QueuedConnection);
     });
-    struct sigaction sa {};
-    sa.sa_handler = onSigint;
-    sigemptyset(&sa.sa_mask);
-    struct sigaction old {};
-    ::sigaction(SIGINT, &sa, &old);
 
     QEventLoop loop;
     StreamReport report;
@@ -183,10 +163,6 @@ int runStream(const QStringList& arguments)
     });
     link.play(track, o);
     loop.exec();
-    ::sigaction(SIGINT, &old, nullptr);
-    g_sigintFd = -1;
-    ::close(fds[0]);
-    ::close(fds[1]);
 
     err << QStringLiteral("streamed %1 of %2 frames: %3 late, %4 skipped, %5 held, %6 slowed; lateness p50 %7 ms, "
                           "p99 %8 ms, max %9 ms\n")
