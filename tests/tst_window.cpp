@@ -25,6 +25,7 @@
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -342,6 +343,42 @@ private Q_SLOTS:
         w.findChild<QAction*>(QStringLiteral("exportForController"))->trigger();
         QVERIFY(QFile::exists(path));
         QVERIFY2(w.statusBar()->currentMessage().contains(path), qPrintable(w.statusBar()->currentMessage()));
+    }
+
+    /// "Watch the swarm think" as the README has it (Free arm, Reset swarm, Step): the swarm starts away from the
+    /// target, comes closer step by step, and its particles are drawn in a colour of their own.
+    void theSteppedSwarmStartsAwayAndIsSeen()
+    {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        doc.ik->setChain(IkChain::FreeArm);
+        QVERIFY(settle(doc));
+        QVERIFY(doc.ik->result() && doc.ik->result()->converged());  // a solved arm: the start of the README's step
+        QSignalSpy shown(doc.ik, &IkController::snapshotChanged);
+        toolBarAction(w, "ikBar", QStringLiteral("Reset swarm"))->trigger();
+        QVERIFY(shown.wait(10000));
+        QCOMPARE(doc.ik->snapshot()->iteration, 0);
+        const double start = doc.ik->snapshot()->bestFitness;
+        QVERIFY2(start > 1e-6, qPrintable(QString::number(start)));  // the best more than 1 mm from the target
+        QAction* step = toolBarAction(w, "ikBar", QStringLiteral("Step"));
+        for (int i = 1; i <= 20; ++i) {
+            step->trigger();
+            QTRY_COMPARE(doc.ik->snapshot()->iteration, i);
+        }
+        QVERIFY2(doc.ik->snapshot()->bestFitness < start, qPrintable(QString::number(doc.ik->snapshot()->bestFitness)));
+        // The particles' ghosts: blue, far from the grid's grey (and from the best's red).
+        QApplication::processEvents();
+        const QImage view = w.view()->grab().toImage();
+        int blue = 0;
+        for (int y = 0; y < view.height(); ++y)
+            for (int x = 0; x < view.width(); ++x) {
+                const QColor c = view.pixelColor(x, y);
+                blue += c.blue() - c.red() > 60;
+            }
+        QVERIFY2(blue > 500, qPrintable(QString::number(blue)));
     }
 };
 

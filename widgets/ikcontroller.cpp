@@ -229,10 +229,12 @@ void IkController::startStepping()
     m_stepping = true;
     m_tracing = false;
     m_snapshots.clear();
+    m_snapshot.reset();  // the last solve's swarm is not this one
     m_result.reset();
     SolveRequest r = request();
     r.stepped = true;
     r.settings.refine = false;  // the teaching view is the paper's swarm alone: refinement would end it at once
+    r.warmStart.reset();        // and from a scattered start: seeded around the last pose, its best is there at once
     m_solves.start(r);
     Q_EMIT solveStarted();
 }

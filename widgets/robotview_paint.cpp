@@ -128,8 +128,8 @@ void RobotView::drawSwarm(QPainter& p) const
     if (!m_swarm || m_swarm->pointsX.cols() == 0 || !m_model || m_swarm->pointsX.rows() != m_model->pointNames().size())
         return;
     const auto lines = skeleton();
-    // 13% of the text colour over the background, opaque.
-    const QColor ghost = mix(palette().color(QPalette::Text), palette().color(QPalette::Base), 0.87);
+    // A blue of the swarm's own, opaque: it stands out from the grid (grey) and the best (red).
+    const QColor ghost = mix(QColor(40, 100, 220), palette().color(QPalette::Base), 0.45);
     // Every particle's segments in one opaque, 1 px drawLines() call: translucent ghosts made the raster engine blend
     // (and hand to its thread pool) span by span, 31 ms a frame for 200 particles against 5.7 ms now (BENCHMARKS.md).
     QVector<QLineF> segments;
