@@ -243,13 +243,13 @@ private Q_SLOTS:
         // Refused: min above max, a limit outside the calibrated servo range, not a number. The model is unchanged.
         const RobotDescription kept = m->robot();
         QVERIFY(!m->setData(m->index(1, JointLimitsModel::MinDeg), 10.0));
-        QVERIFY2(w.limitsMessage().contains(QLatin1String("joints.knee.min_deg = 10: must be <= max_deg")),
+        QVERIFY2(w.limitsMessage().contains(QStringLiteral("Knee min 10°: must be <= max")),
                  qPrintable(w.limitsMessage()));
         QVERIFY(!m->setData(m->index(0, JointLimitsModel::MaxDeg), 120.0));
         QVERIFY2(w.limitsMessage().contains(QLatin1String("must contain the joint limits")),
                  qPrintable(w.limitsMessage()));
         QVERIFY(!m->setData(m->index(2, JointLimitsModel::MinDeg), QStringLiteral("steep")));
-        QVERIFY(w.limitsMessage().contains(QLatin1String("not a number")));
+        QVERIFY(w.limitsMessage().contains(QLatin1String("Ankle min = steep: not a number")));
         QVERIFY(m->robot() == kept);
         QVERIFY(doc.model->project().robot == kept);
         doc.model->undoStack()->undo();

@@ -28,6 +28,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -379,6 +380,38 @@ private Q_SLOTS:
                 blue += c.blue() - c.red() > 60;
             }
         QVERIFY2(blue > 500, qPrintable(QString::number(blue)));
+    }
+
+    /// A refused joint limit is said right under the table, in the table's words, each reason once.
+    void aRefusedLimitIsSaidUnderTheCellInWords()
+    {
+        MainWindow w(false);
+        w.resize(1366, 768);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("limitsDock"));
+        dock->raise();
+        QTableView* view = w.jointLimitsView();
+        QTRY_VERIFY(view->isVisible());
+        JointLimitsModel* m = w.jointLimits();
+        QVERIFY(!m->setData(m->index(0, JointLimitsModel::MaxDeg), 120.0));  // outside both hip servos' range
+        const QString message = w.limitsMessage();
+        QVERIFY2(message.startsWith(QStringLiteral("Hip max 120°: ")) &&
+                     !message.contains(QLatin1String("calibration[")) &&
+                     message.count(QLatin1String("must contain")) == 1 &&
+                     message.contains(QLatin1String("left_hip, right_hip")),
+                 qPrintable(message));
+        QLabel* said = nullptr;
+        for (QLabel* label : dock->findChildren<QLabel*>())
+            if (label->text() == message)
+                said = label;
+        QVERIFY(said);
+        QApplication::processEvents();
+        const QRect cell = view->visualRect(m->index(0, JointLimitsModel::MaxDeg));
+        const int below = said->mapTo(dock, QPoint(0, 0)).y() - view->viewport()->mapTo(dock, cell.bottomLeft()).y();
+        QVERIFY2(below >= 0 && below < 150, qPrintable(QString::number(below)));
     }
 };
 

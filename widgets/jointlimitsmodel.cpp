@@ -3,6 +3,8 @@
 #include "base/units.h"
 #include "kinematics/robotvalidation.h"
 
+#include <QRegularExpression>
+
 #include <algorithm>
 #include <cmath>
 
@@ -122,6 +124,35 @@ Qt::ItemFlags JointLimitsModel::flags(const QModelIndex& index) const
     return f;
 }
 
+QString JointLimitsModel::reasonsInWords(const FieldErrors& errors)
+{
+    // "... deg of left_hip" and "... deg of right_hip" (both servos of a shared joint) read once, with both names.
+    static const QRegularExpression ofName(QStringLiteral("^(.*) of (\\S+)$"));
+    QStringList reasons;
+    QList<QStringList> names;
+    for (const FieldError& e : errors) {
+        QString reason = e.reason;
+        reason.replace(QLatin1String("max_deg"), tr("max")).replace(QLatin1String("min_deg"), tr("min"));
+        QString name;
+        if (const QRegularExpressionMatch m = ofName.match(reason); m.hasMatch()) {
+            reason = m.captured(1);
+            name = m.captured(2);
+        }
+        qsizetype at = reasons.indexOf(reason);
+        if (at < 0) {
+            reasons << reason;
+            names << QStringList();
+            at = reasons.size() - 1;
+        }
+        if (!name.isEmpty())
+            names[at] << name;
+    }
+    for (qsizetype i = 0; i < reasons.size(); ++i)
+        if (!names[i].isEmpty())
+            reasons[i] += tr(" (%1)").arg(names[i].join(QStringLiteral(", ")));
+    return reasons.join(QStringLiteral("; "));
+}
+
 bool JointLimitsModel::setData(const QModelIndex& index, const QVariant& value, int role)
 {
     if (role != Qt::EditRole || !index.isValid() || (index.column() != MinDeg && index.column() != MaxDeg) ||
@@ -134,15 +165,19 @@ bool JointLimitsModel::setData(const QModelIndex& index, const QVariant& value, 
     bool ok = false;
     const double deg =
         value.typeId() == QMetaType::QString ? value.toString().trimmed().toDouble(&ok) : value.toDouble(&ok);
+    // Said in the table's words: the row and column edited, then why (each reason once).
+    QString edit = tr("%1 %2").arg(rowName(index.row()), index.column() == MinDeg ? tr("min") : tr("max"));
+    if (!edit.isEmpty())
+        edit[0] = edit[0].toUpper();
     if (!ok || !std::isfinite(deg)) {
-        Q_EMIT refused(tr("%1 = %2: not a number of degrees").arg(what, value.toString()));
+        Q_EMIT refused(tr("%1 = %2: not a number of degrees").arg(edit, value.toString()));
         return false;
     }
     RobotDescription r = m_robot;
     JointSpec* j = joint(r, index.row());
     (index.column() == MinDeg ? j->minRad : j->maxRad) = degToRad(deg);
     if (const FieldErrors e = validate(r); !e.empty()) {
-        Q_EMIT refused(formatErrors(e));
+        Q_EMIT refused(tr("%1 %2°: %3").arg(edit).arg(deg).arg(reasonsInWords(e)));
         return false;
     }
     m_robot = r;

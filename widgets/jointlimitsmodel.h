@@ -4,6 +4,7 @@
 // the joint's calibrated servo range, a value that is not a number) is refused with its message, and the model
 // keeps what it had; an accepted one is handed to the owner as a whole robot (for one undo step).
 
+#include "base/fielderror.h"
 #include "kinematics/robotdescription.h"
 
 #include <QAbstractTableModel>
@@ -39,6 +40,8 @@ Q_SIGNALS:
     void refused(const QString& message);
 
 private:
+    /// The core's reasons without file keys, each once (the servos of a joint both legs share named together).
+    static QString reasonsInWords(const FieldErrors& errors);
     JointSpec* joint(RobotDescription& r, int row) const;
     const JointSpec* joint(const RobotDescription& r, int row) const;
     QString rowName(int row) const;

@@ -316,8 +316,13 @@ void MainWindow::buildLeftDocks()
     m_limitsMessage = plainLabel();
     m_limitsMessage->setWordWrap(true);
     m_limitsMessage->setStyleSheet(QStringLiteral("color: #d02020;"));
+    // The table as tall as its rows, and a refusal right under them: said where the edit was, not a dock's height
+    // below it.
+    m_limitsView->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_limitsView->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
     box->addWidget(m_limitsView);
     box->addWidget(m_limitsMessage);
+    box->addStretch(1);
     connect(m_limits, &JointLimitsModel::refused, m_limitsMessage, &QLabel::setText);
     connect(m_limits, &JointLimitsModel::edited, this, [this](const RobotDescription& r) {
         const QString refused = m_model->editJointLimits(r);
