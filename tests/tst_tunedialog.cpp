@@ -1,6 +1,7 @@
 // Solve ▸ Tune the walk…, driven with real widgets (offscreen): start, progress, the best walk drawn, cancel keeping
 // the best so far, apply in one undo step, undo; a run of a project edited meanwhile is never applied.
 
+#include "qcustomplotinclude.h"
 #include "support/designerparts.h"
 #include "tunedialog.h"
 #include "tunewalkview.h"
@@ -147,6 +148,14 @@ private Q_SLOTS:
         QVERIFY(d.result()->evaluations < 30);  // the swarm ended short of the budget
         QCOMPARE(progress->value(), progress->maximum());
         QTRY_VERIFY(captionOfTheBest());
+        // The report's rows and the plot's axis in words, with the unit.
+        auto* report = d.findChild<QTableWidget*>(QStringLiteral("report"));
+        QStringList rows;
+        for (int i = 0; i < report->rowCount(); ++i)
+            rows << report->item(i, 0)->text();
+        QVERIFY2(rows.contains(QStringLiteral("Step length")) && rows.contains(QStringLiteral("Period")),
+                 qPrintable(rows.join(u'|')));
+        QCOMPARE(d.findChild<QCustomPlot*>()->yAxis->label(), QStringLiteral("best speed (m/s)"));
 
         smallRun(d, 2000);
         QTest::mouseClick(button(d, "start"), Qt::LeftButton);

@@ -294,6 +294,7 @@ void TuneDialog::start()
     m_progress->setRange(0, int(std::min<long long>(s.evaluations, 1 << 30)));
     m_progress->setValue(0);
     m_progress->setFormat(QStringLiteral("%p%"));
+    m_plot->yAxis->setLabel(tr("best %1 (%2)").arg(nameOf(s.objective), scoreUnit(s.objective)));
     m_finalWalk.cancel();
     m_status->setText(tr("Judging the starting walk..."));
     m_startedFrom = m_model->revision().project;
@@ -403,7 +404,7 @@ void TuneDialog::fillReport(const TuneResult& r)
             c.met);
     }
     for (size_t i = 0; i < r.parameters.size(); ++i)
-        row(r.parameters[i].path, number(r.before[i]), number(r.after[i]),
+        row(fieldLabel(r.parameters[i].path.section(u'.', 1)), number(r.before[i]), number(r.after[i]),
             QStringLiteral("%1 .. %2").arg(number(r.parameters[i].lo), number(r.parameters[i].hi)), true);
 }
 
