@@ -19,6 +19,8 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QHelpEvent>
 #include <QLabel>
 #include <QLineEdit>
@@ -412,6 +414,35 @@ private Q_SLOTS:
         const QRect cell = view->visualRect(m->index(0, JointLimitsModel::MaxDeg));
         const int below = said->mapTo(dock, QPoint(0, 0)).y() - view->viewport()->mapTo(dock, cell.bottomLeft()).y();
         QVERIFY2(below >= 0 && below < 150, qPrintable(QString::number(below)));
+    }
+
+    /// File > Save As and File > Export gait suggest a folder and a name: the project's (not the home folder,
+    /// nameless).
+    void fileDialogsSuggestAName()
+    {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        QStringList suggested;
+        const auto answer = [&] {
+            QTimer::singleShot(0, this, [&] {
+                if (auto* d = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                    suggested << d->selectedFiles().value(0);
+                    d->reject();
+                }
+            });
+        };
+        for (const QString& text : {QStringLiteral("Save &As…"), QStringLiteral("&Export gait…")})
+            for (QAction* a : w.findChildren<QAction*>())
+                if (a->text() == text) {
+                    answer();
+                    a->trigger();
+                }
+        QCOMPARE(suggested.size(), 2);
+        QCOMPARE(QFileInfo(suggested[0]).fileName(), doc.model->displayName() + QStringLiteral(".json"));
+        QCOMPARE(QFileInfo(suggested[1]).fileName(), doc.model->displayName() + QStringLiteral(".csv"));
     }
 };
 

@@ -118,6 +118,8 @@ private:
     void importUrdf();
     bool save();
     bool saveAs();
+    /// The path a save or export dialog suggests: the project's folder and name, with `suffix`.
+    QString suggestedPath(const QString& suffix) const;
     void exportGait();
     void showShortcuts();
     void onHandleMoved(RobotView::Handle h, const Eigen::Vector2d& w);

@@ -9,6 +9,7 @@
 #include "urdfimportdialog.h"
 
 #include <QCloseEvent>
+#include <QDir>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -66,8 +67,8 @@ bool MainWindow::openFile(const QString& path, bool ask)
 /// with its robot replaced (its gait settings kept). One undo step either way; the walk regenerates at once.
 void MainWindow::importUrdf()
 {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Import URDF"), QString(), tr("URDF (*.urdf);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import URDF"), m_settings->lastFolder(),
+                                                      tr("URDF (*.urdf);;All files (*)"));
     if (path.isEmpty())
         return;
     UrdfImportDialog dialog(path, this);
@@ -85,9 +86,22 @@ void MainWindow::importUrdf()
 
 bool MainWindow::save() { return m_model->filePath().isEmpty() ? saveAs() : saveTo(m_model->filePath()); }
 
+QString MainWindow::suggestedPath(const QString& suffix) const
+{
+    // Where the project's file is, else the folder last used; named after the file, else after the project (its
+    // name as data: only letters, digits, spaces, dots, dashes and underscores kept).
+    const QFileInfo file(m_model->filePath());
+    const QString folder = m_model->filePath().isEmpty() ? m_settings->lastFolder() : file.absolutePath();
+    QString name = m_model->filePath().isEmpty() ? m_model->displayName() : file.completeBaseName();
+    for (QChar& c : name)
+        if (!c.isLetterOrNumber() && c != u' ' && c != u'.' && c != u'-' && c != u'_')
+            c = u'_';
+    return QDir(folder).filePath(QStringLiteral("%1.%2").arg(name.trimmed().isEmpty() ? tr("untitled") : name, suffix));
+}
+
 bool MainWindow::saveAs()
 {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save the project"), m_settings->lastFolder(),
+    QString path = QFileDialog::getSaveFileName(this, tr("Save the project"), suggestedPath(QStringLiteral("json")),
                                                 tr("GaitSwarm projects (*.json)"));
     if (path.isEmpty())
         return false;
@@ -110,7 +124,7 @@ bool MainWindow::saveTo(const QString& path)
 
 void MainWindow::exportGait()
 {
-    QString path = QFileDialog::getSaveFileName(this, tr("Export the walk"), m_settings->lastFolder(),
+    QString path = QFileDialog::getSaveFileName(this, tr("Export the walk"), suggestedPath(QStringLiteral("csv")),
                                                 tr("CSV, with its quality report (*.csv);;GaitSwarm gait (*.json)"));
     if (path.isEmpty())
         return;
