@@ -16,6 +16,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
@@ -443,6 +444,25 @@ private Q_SLOTS:
         QCOMPARE(suggested.size(), 2);
         QCOMPARE(QFileInfo(suggested[0]).fileName(), doc.model->displayName() + QStringLiteral(".json"));
         QCOMPARE(QFileInfo(suggested[1]).fileName(), doc.model->displayName() + QStringLiteral(".csv"));
+    }
+
+    /// The PSO panel's preset box names the preset the settings are, through a preset, an edit and its undo.
+    void thePresetBoxNamesTheActivePreset()
+    {
+        MainWindow w(false);
+        w.show();
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        QComboBox* presets = w.psoPanel()->presets();
+        QCOMPARE(presets->currentIndex(), 0);
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: GaitSwarm default (apply another…)"));
+        presets->activated(presets->findData(QStringLiteral("paper")));  // as a pick from the list does
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: paper (apply another…)"));
+        doc.model->editField(*findProjectField(QStringLiteral("pso.c1")), 1.7);
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: your own settings (apply one…)"));
+        doc.model->undoStack()->undo();
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: paper (apply another…)"));
+        QVERIFY(settle(doc));
     }
 };
 

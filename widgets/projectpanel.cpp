@@ -103,6 +103,27 @@ PsoPanel::PsoPanel(ProjectModel* model, QWidget* parent)
         m_presets->setCurrentIndex(0);
     });
     addFields(psoPanelFields());
+    connect(m_model, &ProjectModel::projectChanged, this, &PsoPanel::showActivePreset);
+    showActivePreset();
+}
+
+QString PsoPanel::activePreset() const
+{
+    const IkSettings& ik = m_model->project().gait.ik;
+    for (const PsoPresetInfo& i : psoPresets()) {
+        const std::optional<bool> refine = refinementOfPreset(i.name);
+        if (withPsoPreset(i.name, ik.pso) == ik.pso && (!refine || *refine == ik.refine))
+            return i.name;
+    }
+    return {};
+}
+
+void PsoPanel::showActivePreset()
+{
+    const QString name = activePreset();
+    const int at = name.isEmpty() ? -1 : m_presets->findData(name);
+    m_presets->setItemText(0, at > 0 ? tr("Preset: %1 (apply another…)").arg(m_presets->itemText(at))
+                                     : tr("Preset: your own settings (apply one…)"));
 }
 
 bool PsoPanel::applyPreset(const QString& name)

@@ -45,8 +45,12 @@ public:
     QComboBox* presets() const { return m_presets; }
     /// Applies preset `name` (algorithm only: the budget and the seed stay), as one undo step.
     bool applyPreset(const QString& name);
+    /// The preset the project's swarm is (its algorithm, and its refinement where the preset sets it), or empty.
+    QString activePreset() const;
 
 private:
+    /// The box's first line names the active preset ("Preset: paper"), or says the settings are the user's own.
+    void showActivePreset();
     QComboBox* m_presets;
 };
 
