@@ -464,6 +464,32 @@ private Q_SLOTS:
         QCOMPARE(presets->currentText(), QStringLiteral("Preset: paper (apply another…)"));
         QVERIFY(settle(doc));
     }
+
+    /// A PSO field the chosen model does not use is disabled: w only for the constant inertia, chi only for
+    /// constriction, the refinement's numbers only with it on.
+    void fieldsTheModelDoesNotUseAreDisabled()
+    {
+        MainWindow w(false);
+        w.show();
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        FieldForm* form = w.psoPanel()->form();
+        const auto enabled = [form](const char* path) {
+            return form->editor(form->indexOf(QLatin1String(path)))->isEnabled();
+        };
+        QCOMPARE(doc.model->project().gait.ik.pso.inertia, InertiaMode::Constant);
+        QVERIFY(enabled("pso.w") && !enabled("pso.chi") && !enabled("pso.inertia_start") &&
+                enabled("pso.refine_below"));
+        QVERIFY(w.psoPanel()->applyPreset(QStringLiteral("constriction")));
+        QVERIFY(!enabled("pso.w") && enabled("pso.chi"));
+        QVERIFY(w.psoPanel()->applyPreset(QStringLiteral("paper")));
+        QVERIFY(!doc.model->project().gait.ik.refine);
+        QVERIFY(!enabled("pso.refine_below") && !enabled("pso.refine_iterations"));
+        doc.model->undoStack()->undo();
+        doc.model->undoStack()->undo();
+        QVERIFY(enabled("pso.w") && !enabled("pso.chi") && enabled("pso.refine_below"));
+        QVERIFY(settle(doc));
+    }
 };
 
 QTEST_MAIN(TestWindow)

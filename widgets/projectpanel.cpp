@@ -103,8 +103,32 @@ PsoPanel::PsoPanel(ProjectModel* model, QWidget* parent)
         m_presets->setCurrentIndex(0);
     });
     addFields(psoPanelFields());
-    connect(m_model, &ProjectModel::projectChanged, this, &PsoPanel::showActivePreset);
+    connect(m_model, &ProjectModel::projectChanged, this, [this] {
+        showActivePreset();
+        enableUsedFields();
+    });
     showActivePreset();
+    enableUsedFields();
+}
+
+void PsoPanel::enableUsedFields()
+{
+    const IkSettings& ik = m_model->project().gait.ik;
+    const PsoSettings& s = ik.pso;
+    const std::pair<const char*, bool> used[] = {
+        {"pso.w", s.inertia == InertiaMode::Constant},
+        {"pso.inertia_start", s.inertia == InertiaMode::Linear},
+        {"pso.inertia_end", s.inertia == InertiaMode::Linear},
+        {"pso.chi", s.inertia == InertiaMode::Constriction},
+        {"pso.ring_neighbours", s.topology == Topology::Ring},
+        {"pso.refine_below", ik.refine},
+        {"pso.refine_starts", ik.refine},
+        {"pso.refine_every", ik.refine},
+        {"pso.refine_iterations", ik.refine},
+    };
+    for (const auto& [path, on] : used)
+        if (const int i = form()->indexOf(QLatin1String(path)); i >= 0)
+            form()->editor(i)->setEnabled(on);
 }
 
 QString PsoPanel::activePreset() const

@@ -51,6 +51,9 @@ public:
 private:
     /// The box's first line names the active preset ("Preset: paper"), or says the settings are the user's own.
     void showActivePreset();
+    /// A field the chosen model does not use (w of the linear inertia, chi without constriction, the ring's
+    /// neighbours of another topology, the refinement's numbers with it off) stays shown, disabled.
+    void enableUsedFields();
     QComboBox* m_presets;
 };
 
