@@ -16,17 +16,22 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QHelpEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -342,6 +347,148 @@ private Q_SLOTS:
         w.findChild<QAction*>(QStringLiteral("exportForController"))->trigger();
         QVERIFY(QFile::exists(path));
         QVERIFY2(w.statusBar()->currentMessage().contains(path), qPrintable(w.statusBar()->currentMessage()));
+    }
+
+    /// "Watch the swarm think" as the README has it (Free arm, Reset swarm, Step): the swarm starts away from the
+    /// target, comes closer step by step, and its particles are drawn in a colour of their own.
+    void theSteppedSwarmStartsAwayAndIsSeen()
+    {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        doc.ik->setChain(IkChain::FreeArm);
+        QVERIFY(settle(doc));
+        QVERIFY(doc.ik->result() && doc.ik->result()->converged());  // a solved arm: the start of the README's step
+        QSignalSpy shown(doc.ik, &IkController::snapshotChanged);
+        toolBarAction(w, "ikBar", QStringLiteral("Reset swarm"))->trigger();
+        QVERIFY(shown.wait(10000));
+        QCOMPARE(doc.ik->snapshot()->iteration, 0);
+        const double start = doc.ik->snapshot()->bestFitness;
+        QVERIFY2(start > 1e-6, qPrintable(QString::number(start)));  // the best more than 1 mm from the target
+        QAction* step = toolBarAction(w, "ikBar", QStringLiteral("Step"));
+        for (int i = 1; i <= 20; ++i) {
+            step->trigger();
+            QTRY_COMPARE(doc.ik->snapshot()->iteration, i);
+        }
+        QVERIFY2(doc.ik->snapshot()->bestFitness < start, qPrintable(QString::number(doc.ik->snapshot()->bestFitness)));
+        // The particles' ghosts: blue, far from the grid's grey (and from the best's red).
+        QApplication::processEvents();
+        const QImage view = w.view()->grab().toImage();
+        int blue = 0;
+        for (int y = 0; y < view.height(); ++y)
+            for (int x = 0; x < view.width(); ++x) {
+                const QColor c = view.pixelColor(x, y);
+                blue += c.blue() - c.red() > 60;
+            }
+        QVERIFY2(blue > 500, qPrintable(QString::number(blue)));
+    }
+
+    /// A refused joint limit is said right under the table, in the table's words, each reason once.
+    void aRefusedLimitIsSaidUnderTheCellInWords()
+    {
+        MainWindow w(false);
+        w.resize(1366, 768);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("limitsDock"));
+        dock->raise();
+        QTableView* view = w.jointLimitsView();
+        QTRY_VERIFY(view->isVisible());
+        JointLimitsModel* m = w.jointLimits();
+        QVERIFY(!m->setData(m->index(0, JointLimitsModel::MaxDeg), 120.0));  // outside both hip servos' range
+        const QString message = w.limitsMessage();
+        QVERIFY2(message.startsWith(QStringLiteral("Hip max 120°: ")) &&
+                     !message.contains(QLatin1String("calibration[")) &&
+                     message.count(QLatin1String("must contain")) == 1 &&
+                     message.contains(QLatin1String("left_hip, right_hip")),
+                 qPrintable(message));
+        QLabel* said = nullptr;
+        for (QLabel* label : dock->findChildren<QLabel*>())
+            if (label->text() == message)
+                said = label;
+        QVERIFY(said);
+        QApplication::processEvents();
+        const QRect cell = view->visualRect(m->index(0, JointLimitsModel::MaxDeg));
+        const int below = said->mapTo(dock, QPoint(0, 0)).y() - view->viewport()->mapTo(dock, cell.bottomLeft()).y();
+        QVERIFY2(below >= 0 && below < 150, qPrintable(QString::number(below)));
+    }
+
+    /// File > Save As and File > Export gait suggest a folder and a name: the project's (not the home folder,
+    /// nameless).
+    void fileDialogsSuggestAName()
+    {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        QStringList suggested;
+        const auto answer = [&] {
+            QTimer::singleShot(0, this, [&] {
+                if (auto* d = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                    suggested << d->selectedFiles().value(0);
+                    d->reject();
+                }
+            });
+        };
+        for (const QString& text : {QStringLiteral("Save &As…"), QStringLiteral("&Export gait…")})
+            for (QAction* a : w.findChildren<QAction*>())
+                if (a->text() == text) {
+                    answer();
+                    a->trigger();
+                }
+        QCOMPARE(suggested.size(), 2);
+        QCOMPARE(QFileInfo(suggested[0]).fileName(), doc.model->displayName() + QStringLiteral(".json"));
+        QCOMPARE(QFileInfo(suggested[1]).fileName(), doc.model->displayName() + QStringLiteral(".csv"));
+    }
+
+    /// The PSO panel's preset box names the preset the settings are, through a preset, an edit and its undo.
+    void thePresetBoxNamesTheActivePreset()
+    {
+        MainWindow w(false);
+        w.show();
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        QComboBox* presets = w.psoPanel()->presets();
+        QCOMPARE(presets->currentIndex(), 0);
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: GaitSwarm default (apply another…)"));
+        presets->activated(presets->findData(QStringLiteral("paper")));  // as a pick from the list does
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: paper (apply another…)"));
+        doc.model->editField(*findProjectField(QStringLiteral("pso.c1")), 1.7);
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: your own settings (apply one…)"));
+        doc.model->undoStack()->undo();
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: paper (apply another…)"));
+        QVERIFY(settle(doc));
+    }
+
+    /// A PSO field the chosen model does not use is disabled: w only for the constant inertia, chi only for
+    /// constriction, the refinement's numbers only with it on.
+    void fieldsTheModelDoesNotUseAreDisabled()
+    {
+        MainWindow w(false);
+        w.show();
+        const DesignerParts doc = partsOf(w);
+        QVERIFY(settle(doc));
+        FieldForm* form = w.psoPanel()->form();
+        const auto enabled = [form](const char* path) {
+            return form->editor(form->indexOf(QLatin1String(path)))->isEnabled();
+        };
+        QCOMPARE(doc.model->project().gait.ik.pso.inertia, InertiaMode::Constant);
+        QVERIFY(enabled("pso.w") && !enabled("pso.chi") && !enabled("pso.inertia_start") &&
+                enabled("pso.refine_below"));
+        QVERIFY(w.psoPanel()->applyPreset(QStringLiteral("constriction")));
+        QVERIFY(!enabled("pso.w") && enabled("pso.chi"));
+        QVERIFY(w.psoPanel()->applyPreset(QStringLiteral("paper")));
+        QVERIFY(!doc.model->project().gait.ik.refine);
+        QVERIFY(!enabled("pso.refine_below") && !enabled("pso.refine_iterations"));
+        doc.model->undoStack()->undo();
+        doc.model->undoStack()->undo();
+        QVERIFY(enabled("pso.w") && !enabled("pso.chi") && enabled("pso.refine_below"));
+        QVERIFY(settle(doc));
     }
 };
 

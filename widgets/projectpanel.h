@@ -45,8 +45,15 @@ public:
     QComboBox* presets() const { return m_presets; }
     /// Applies preset `name` (algorithm only: the budget and the seed stay), as one undo step.
     bool applyPreset(const QString& name);
+    /// The preset the project's swarm is (its algorithm, and its refinement where the preset sets it), or empty.
+    QString activePreset() const;
 
 private:
+    /// The box's first line names the active preset ("Preset: paper"), or says the settings are the user's own.
+    void showActivePreset();
+    /// A field the chosen model does not use (w of the linear inertia, chi without constriction, the ring's
+    /// neighbours of another topology, the refinement's numbers with it off) stays shown, disabled.
+    void enableUsedFields();
     QComboBox* m_presets;
 };
 
