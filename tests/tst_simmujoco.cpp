@@ -431,6 +431,33 @@ private Q_SLOTS:
         QVERIFY(w.position(block).allFinite());  // MuJoCo reset its state
     }
 
+    /// The free world (a free joint at the torso, the legs 6 cm apart): the crouch stands on its two feet, and the
+    /// built-in walk, which has no lateral balance (no weight shift over the stance foot), falls sideways there
+    /// while it walks in the sagittal world.
+    void walkWithoutLateralBalanceFallsSidewaysInTheFreeWorld()
+    {
+        SimSettings s;
+        s.engine = SimEngine::MuJoCo;
+        s.world = SimWorldKind::Free;
+        const SimReport stand = simulate(holdPose(defaultRobot(), pose(0.35, -0.7, 0.35), 2.0), s).report;
+        QVERIFY2(!stand.fell, qPrintable(stand.fallPart));
+        QVERIFY2(std::abs(stand.maxTorsoRoll) < 1.0 * kDeg, qPrintable(QString::number(stand.maxTorsoRoll / kDeg)));
+        const SimReport free = simulate(builtInWalk(), s).report;
+        qInfo("free world: %s; max roll %.1f deg", qPrintable(figures(free)), free.maxTorsoRoll / kDeg);
+        QVERIFY(free.fell);
+        QVERIFY2(free.fallDirection == FallDirection::Left || free.fallDirection == FallDirection::Right,
+                 qPrintable(fallDirectionName(free.fallDirection)));
+        QVERIFY(std::abs(free.maxTorsoRoll) > 20.0 * kDeg);
+        s.world = SimWorldKind::Sagittal;
+        const SimReport sagittal = simulate(builtInWalk(), s).report;
+        QVERIFY(sagittal.ok());
+        QCOMPARE(sagittal.maxTorsoRoll, 0.0);
+        s.engine = SimEngine::Box2D;
+        s.world = SimWorldKind::Free;
+        QCOMPARE(s.validate(),
+                 QStringLiteral("sim.world = \"free\": needs sim.engine = \"mujoco\" (Box2D's world is planar)"));
+    }
+
     /// sim.engine is a field: named in a refusal, read from its name.
     void engineIsAField()
     {

@@ -109,6 +109,8 @@ QJsonObject simSettingsToJson(const SimSettings& s)
     for (const Field<SimVerdictSettings>& f : simVerdictFields())
         verdict.insert(QLatin1String(f.info.key), std::round(f.fileValue(s.verdict) * 1e9) / 1e9);
     return {{QStringLiteral("engine"), simEngineName(s.engine)},
+            {QStringLiteral("world"), simWorldName(s.world)},
+            {QStringLiteral("hip_width_m"), s.hipWidth},
             {QStringLiteral("time_step_s"), s.timeStep},
             {QStringLiteral("velocity_iterations"), s.velocityIterations},
             {QStringLiteral("position_iterations"), s.positionIterations},

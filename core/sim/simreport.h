@@ -47,9 +47,10 @@ struct SimFrame {
 };
 
 enum class FallReason { None, TorsoLow, PartTouched };
-enum class FallDirection { None, Forward, Backward };
+/// Left and Right only in MuJoCo's free world: the torso rolled further than it pitched.
+enum class FallDirection { None, Forward, Backward, Left, Right };
 QString fallReasonName(FallReason r);        ///< "none", "torso_low", "part_touched"
-QString fallDirectionName(FallDirection d);  ///< "none", "forward", "backward"
+QString fallDirectionName(FallDirection d);  ///< "none", "forward", "backward", "left", "right"
 
 struct SimJointReport {
     ServoSpec servo;
@@ -113,6 +114,8 @@ struct SimReport {
     double endTorsoPitch = 0.0;         ///< rad, signed, at the end (or the fall)
     double maxTorsoPitch = 0.0;         ///< rad, signed, largest |torso pitch| (positive leaning back)
     double maxTorsoPitchTime = 0.0;
+    /// rad, signed, largest |torso roll| (positive: its left side up); 0 outside MuJoCo's free world
+    double maxTorsoRoll = 0.0;
     double planMaxTorsoPitch = 0.0;  ///< rad, signed, the plan's largest |torso pitch|
     std::vector<SimStepReport> steps;
     double maxSlip = 0.0;                ///< m

@@ -35,12 +35,14 @@ QString simReportText(const SimResult& res, int frames)
     QString out;
     QTextStream t(&out);
     // Box2D's line as it always was; MuJoCo's names its world and has no iterations or scale to show.
-    const QString engine = s.engine == SimEngine::MuJoCo
-                               ? QStringLiteral("MuJoCo sagittal world")
-                               : QStringLiteral("%1 velocity / %2 position iterations, scale %3")
-                                     .arg(s.velocityIterations)
-                                     .arg(s.positionIterations)
-                                     .arg(s.lengthScale);
+    const QString engine =
+        s.engine == SimEngine::MuJoCo
+            ? (s.world == SimWorldKind::Free ? QStringLiteral("MuJoCo free world, hips %1 m apart").arg(s.hipWidth)
+                                             : QStringLiteral("MuJoCo sagittal world"))
+            : QStringLiteral("%1 velocity / %2 position iterations, scale %3")
+                  .arg(s.velocityIterations)
+                  .arg(s.positionIterations)
+                  .arg(s.lengthScale);
     t << QStringLiteral("simulate    %1: %2 frames over %3 s; step %4 ms, %5, friction %6, settled %7 s\n")
              .arg(res.robot.name)
              .arg(frames)

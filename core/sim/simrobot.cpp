@@ -186,6 +186,8 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimSett
         spec.mass = m.mass;
         spec.com = m.com;
         spec.inertia = m.inertia;
+        if (settings.world == SimWorldKind::Free && b != Torso)  // the left leg at +y, across the plane
+            spec.lateral = (b <= LeftFoot ? 0.5 : -0.5) * settings.hipWidth;
         m_bodies[size_t(b)] = world.addBody(spec);
         m_bodyMass[size_t(b)] = m.mass;
         m_mass += m.mass;

@@ -63,6 +63,9 @@ public:
     Eigen::Vector2d torsoTop() const;
     /// Torso axis from vertical, rad in (-pi, pi]: 0 upright, positive leaning back (as the model's torso_pitch).
     double torsoPitch() const;
+    /// The torso's roll, rad (positive: its left side up); 0 outside MuJoCo's free world. In the free world the legs
+    /// hang SimSettings::hipWidth apart, left at +y.
+    double torsoRoll() const { return m_world.roll(m_bodies[Torso]); }
     Eigen::Vector2d point(Side leg, Point p) const;  ///< m, world
     double soleAngle(Side leg) const;                ///< rad in (-pi, pi], sole from horizontal, toes up positive
     /// The pose in the model's point and angle order (BipedModel rooted at `stance`), so it draws like a planned

@@ -30,12 +30,30 @@ const Field<SimSettings> kFields[] = {
       .nameCount = 2},
      [](const SimSettings& s) { return double(s.engine); },
      [](SimSettings& s, double v) { s.engine = SimEngine(int(v)); }},
+    {{.key = "world",
+      .type = FieldType::Choice,
+      .description = "MuJoCo's world: sagittal (held to the plane) or free (a free joint at the torso, the legs "
+                     "hip_width_m apart: the robot can fall sideways). free needs engine mujoco.",
+      .cli = "world",
+      .names = kSimWorldNames,
+      .nameCount = 2},
+     [](const SimSettings& s) { return double(s.world); },
+     [](SimSettings& s, double v) { s.world = SimWorldKind(int(v)); }},
+    {{.key = "hip_width_m",
+      .min = 0,
+      .max = 1,
+      .unit = "m",
+      .description = "The free world's distance between the hip joints across the plane.",
+      .cli = "hip-width"},
+     [](const SimSettings& s) { return s.hipWidth; },
+     [](SimSettings& s, double v) { s.hipWidth = v; }},
 };
 }  // namespace
 
 FieldTable<SimSettings> simFields() { return kFields; }
 
 QString simEngineName(SimEngine e) { return QLatin1String(kSimEngineNames[e == SimEngine::MuJoCo ? 1 : 0]); }
+QString simWorldName(SimWorldKind w) { return QLatin1String(kSimWorldNames[w == SimWorldKind::Free ? 1 : 0]); }
 
 QString SimSettings::validate() const
 {
@@ -57,6 +75,8 @@ QString SimSettings::validate() const
             return c;
     if (const FieldErrors e = validateFields(simFields(), *this, QStringLiteral("sim")); !e.empty())
         return QStringLiteral("%1 = %2: %3").arg(e.front().path, e.front().value, e.front().reason);
+    if (world == SimWorldKind::Free && engine != SimEngine::MuJoCo)
+        return QStringLiteral("sim.world = \"free\": needs sim.engine = \"mujoco\" (Box2D's world is planar)");
     if (const FieldErrors e = validateFields(simVerdictFields(), verdict, QStringLiteral("sim.verdict")); !e.empty())
         return QStringLiteral("%1 = %2: %3").arg(e.front().path, e.front().value, e.front().reason);
     for (size_t j = 0; j < 6; ++j) {

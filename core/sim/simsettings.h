@@ -17,6 +17,10 @@ namespace gs {
 enum class SimEngine { Box2D, MuJoCo };
 /// Names in enum order, as files and the command line spell them.
 inline constexpr const char* kSimEngineNames[] = {"box2d", "mujoco"};
+/// MuJoCo's worlds: sagittal (the planar root) or free (a free joint at the torso, the legs `hip_width` apart, so
+/// the robot can fall sideways). Box2D's world is planar.
+enum class SimWorldKind { Sagittal, Free };
+inline constexpr const char* kSimWorldNames[] = {"sagittal", "free"};
 
 /// The servo model every joint follows (position control with a speed and a torque limit), and the numbers used
 /// for a joint the robot file does not calibrate. A per-joint override wins over the calibration and the defaults.
@@ -55,6 +59,11 @@ struct SimSettings {
     /// The engine (`sim.engine`, simFields()). MuJoCo ignores the iterations and the length scale (it works in SI,
     /// in double precision, with its own solver's defaults).
     SimEngine engine = SimEngine::Box2D;
+    /// MuJoCo's world (`sim.world`); free needs sim.engine = mujoco.
+    SimWorldKind world = SimWorldKind::Sagittal;
+    /// m, the free world's distance across the plane between the two hip joints (the planar robot has none of its
+    /// own); each leg hangs straight below its hip.
+    double hipWidth = 0.06;
     /// s, fixed. With Box2D's own default iterations (8 and 3) a 0.5 ms step matches a 0.25 ms step with 200 and 50
     /// iterations to a fraction of a millimetre (docs/simulation.md); at 1 ms the stance foot slides and the walk
     /// falls short.
@@ -78,8 +87,10 @@ struct SimSettings {
     QString validate() const;
 };
 
-/// The `sim` fields that have a field table (engine): the command line's options and the validation.
+/// The `sim` fields that have a field table (engine, world, hip_width_m): the command line's options and the
+/// validation.
 FieldTable<SimSettings> simFields();
-QString simEngineName(SimEngine e);  ///< "box2d", "mujoco"
+QString simEngineName(SimEngine e);    ///< "box2d", "mujoco"
+QString simWorldName(SimWorldKind w);  ///< "sagittal", "free"
 
 }  // namespace gs

@@ -31,6 +31,8 @@ QString fallDirectionName(FallDirection d)
     case FallDirection::None: return QStringLiteral("none");
     case FallDirection::Forward: return QStringLiteral("forward");
     case FallDirection::Backward: return QStringLiteral("backward");
+    case FallDirection::Left: return QStringLiteral("left");
+    case FallDirection::Right: return QStringLiteral("right");
     }
     return QString();
 }
@@ -152,7 +154,7 @@ public:
         , m_rep(res.report)
         , m_servos(servoSpecs(gait.robot, settings.servo))
         , m_plan(planFrames(gait, m_rep.steps))
-        , m_world(settings.engine, settings.lengthScale, gait.parameters.gravity, settings.timeStep,
+        , m_world(settings.engine, settings.world, settings.lengthScale, gait.parameters.gravity, settings.timeStep,
                   settings.velocityIterations, settings.positionIterations)
     {
         const BipedDescription& d = gait.robot.biped;
@@ -323,6 +325,8 @@ private:
         const double mid =
             0.5 * (bot.point(Side::Left, SimRobot::Foot).x() + bot.point(Side::Right, SimRobot::Foot).x());
         m_rep.fallDirection = bot.com().x() >= mid ? FallDirection::Forward : FallDirection::Backward;
+        if (const double roll = bot.torsoRoll(); std::abs(roll) > std::abs(bot.torsoPitch()))
+            m_rep.fallDirection = roll > 0.0 ? FallDirection::Right : FallDirection::Left;  // left side up: rightward
         m_rep.endTorsoPitch = bot.torsoPitch();
         m_comEnd = bot.com();
     }
@@ -367,7 +371,9 @@ private:
             lo = std::min(lo, x);
             hi = std::max(hi, x);
         }
-        const double pitch = bot.torsoPitch();
+        const double pitch = bot.torsoPitch(), roll = bot.torsoRoll();
+        if (std::abs(roll) > std::abs(m_rep.maxTorsoRoll))
+            m_rep.maxTorsoRoll = roll;
         m_rep.endTorsoPitch = pitch;
         if (std::abs(pitch) > std::abs(m_rep.maxTorsoPitch)) {
             m_rep.maxTorsoPitch = pitch;

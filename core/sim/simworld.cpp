@@ -13,8 +13,14 @@ SimWorld::SimWorld(double lengthScale, double gravity, double timeStep, int velo
 
 SimWorld::SimWorld(SimEngine engine, double lengthScale, double gravity, double timeStep, int velocityIterations,
                    int positionIterations)
+    : SimWorld(engine, SimWorldKind::Sagittal, lengthScale, gravity, timeStep, velocityIterations, positionIterations)
+{
+}
+
+SimWorld::SimWorld(SimEngine engine, SimWorldKind world, double lengthScale, double gravity, double timeStep,
+                   int velocityIterations, int positionIterations)
     : m(engine == SimEngine::MuJoCo
-            ? makeMujocoEngine(gravity, timeStep)
+            ? makeMujocoEngine(gravity, timeStep, world == SimWorldKind::Free)
             : makeBox2DEngine(lengthScale, gravity, timeStep, velocityIterations, positionIterations))
     , m_engine(engine)
     , m_scale(lengthScale)
@@ -83,5 +89,7 @@ void SimWorld::applyForce(int body, const Eigen::Vector2d& force, const Eigen::V
 }
 int SimWorld::groundContacts(std::span<Contact> out) const { return m->groundContacts(out); }
 QString SimWorld::warning() const { return m->warning(); }
+double SimWorld::lateral(int body) const { return m->lateral(body); }
+double SimWorld::roll(int body) const { return m->roll(body); }
 
 }  // namespace gs

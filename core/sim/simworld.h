@@ -32,6 +32,10 @@ public:
     /// The same in the engine chosen.
     SimWorld(SimEngine engine, double lengthScale, double gravity, double timeStep, int velocityIterations,
              int positionIterations);
+    /// The same in one of MuJoCo's worlds: free gives every root body a free joint (six degrees of freedom) instead
+    /// of the planar root, so it can roll, yaw and drift across the plane.
+    SimWorld(SimEngine engine, SimWorldKind world, double lengthScale, double gravity, double timeStep,
+             int velocityIterations, int positionIterations);
     ~SimWorld();
     SimWorld(const SimWorld&) = delete;
     SimWorld& operator=(const SimWorld&) = delete;
@@ -58,6 +62,8 @@ public:
         double mass = 0.0;                                   ///< kg, > 0
         Eigen::Vector2d com = Eigen::Vector2d::Zero();       ///< m, centre of mass in the body's frame
         double inertia = 0.0;                                ///< kg m^2 about the centre of mass, > 0
+        /// m across the plane (MuJoCo's y), where the body's frame sits: MuJoCo only (Box2D's world has no across).
+        double lateral = 0.0;
     };
     /// Whether Box2D can take the body's mass data at this length scale: mass and inertia (and their inverses)
     /// finite and positive in float, the pose finite. addBody() throws std::invalid_argument otherwise.
@@ -99,6 +105,10 @@ public:
     /// A point given in the body's frame (m), in the world (m).
     Eigen::Vector2d worldPoint(int body, const Eigen::Vector2d& local) const;
     Eigen::Vector2d localPoint(int body, const Eigen::Vector2d& world) const;
+    /// The free world's across-the-plane figures (0 in a planar world): where the body's origin is across the plane
+    /// (m), and its roll (rad, its frame's across axis from horizontal, positive lifting it).
+    double lateral(int body) const;
+    double roll(int body) const;
     /// A force (N) applied at a world point (m) during the next step only.
     void applyForce(int body, const Eigen::Vector2d& force, const Eigen::Vector2d& point);
 

@@ -32,12 +32,14 @@ struct SimWorld::Engine {
     virtual void applyForce(int body, const Eigen::Vector2d& force, const Eigen::Vector2d& point) = 0;
     virtual int groundContacts(std::span<Contact> out) = 0;
     virtual QString warning() const { return QString(); }
+    virtual double lateral(int) { return 0.0; }
+    virtual double roll(int) { return 0.0; }
 };
 
 /// simworldbox2d.cpp: Box2D 2.4 at `lengthScale` engine units per metre.
 std::unique_ptr<SimWorld::Engine> makeBox2DEngine(double lengthScale, double gravity, double timeStep,
                                                   int velocityIterations, int positionIterations);
-/// simworldmujoco.cpp: MuJoCo 2.2's sagittal world.
-std::unique_ptr<SimWorld::Engine> makeMujocoEngine(double gravity, double timeStep);
+/// simworldmujoco.cpp: MuJoCo 2.2's sagittal world, or with `free` the free one.
+std::unique_ptr<SimWorld::Engine> makeMujocoEngine(double gravity, double timeStep, bool free);
 
 }  // namespace gs

@@ -1,6 +1,6 @@
-// SimWorld over MuJoCo 2.2 (simworld.h): the planar world as a sagittal ("boom") model. The plane's (x, y) are the
-// model's (x, z); a body's angle turns it about the model's -y axis, so a counter-clockwise turn in the plane stays
-// counter-clockwise. Nothing of MuJoCo leaves this file.
+// SimWorld over MuJoCo 2.2 (simworld.h): the planar world as a sagittal ("boom") model, or with free roots as the
+// free world. The plane's (x, y) are the model's (x, z); a body's angle turns it about the model's -y axis, so a
+// counter-clockwise turn in the plane stays counter-clockwise. Nothing of MuJoCo leaves this file.
 
 #include "sim/simworldengine.h"
 
@@ -83,8 +83,9 @@ Eigen::Vector2d rot(double a, const Eigen::Vector2d& v) { return Eigen::Rotation
 
 class MujocoEngine final : public SimWorld::Engine {
 public:
-    MujocoEngine(double gravity, double timeStep)
-        : m_gravity(gravity)
+    MujocoEngine(double gravity, double timeStep, bool free)
+        : m_free(free)
+        , m_gravity(gravity)
         , m_dt(timeStep)
     {
         installHandlers();
@@ -133,8 +134,16 @@ public:
         j.damping = damping > 0.0 ? damping : gap != 0.0 ? maxTorque / std::abs(gap) : 0.0;
         j.boundTorque = gap > 0.0 ? maxTorque : gap < 0.0 ? -maxTorque : 0.0;
     }
-    double jointAngle(int joint) override { return ready(), m_data->qpos[m_joints[size_t(joint)].qpos]; }
-    double jointSpeed(int joint) override { return ready(), m_data->qvel[m_joints[size_t(joint)].dof]; }
+    double jointAngle(int joint) override
+    {
+        ready();
+        return m_data->qpos[m_joints[size_t(joint)].qpos];
+    }
+    double jointSpeed(int joint) override
+    {
+        ready();
+        return m_data->qvel[m_joints[size_t(joint)].dof];
+    }
     double motorTorque(int joint) override
     {
         ready();
@@ -151,13 +160,15 @@ public:
     }
     Eigen::Vector2d position(int body) override
     {
-        const mjtNum* p = m_data->xpos + 3 * ready(body);
+        const int id = ready(body);
+        const mjtNum* p = m_data->xpos + 3 * id;
         return {p[0], p[2]};
     }
     double angle(int body) override;
     Eigen::Vector2d centreOfMass(int body) override
     {
-        const mjtNum* p = m_data->xipos + 3 * ready(body);
+        const int id = ready(body);
+        const mjtNum* p = m_data->xipos + 3 * id;
         return {p[0], p[2]};
     }
     Eigen::Vector2d velocity(int body) override
@@ -199,6 +210,17 @@ public:
     }
     int groundContacts(std::span<SimWorld::Contact> out) override;
     QString warning() const override { return m_warning; }
+    double lateral(int body) override
+    {
+        const int id = ready(body);
+        return m_data->xpos[3 * id + 1];
+    }
+    double roll(int body) override
+    {
+        const int id = ready(body);
+        const mjtNum* r = m_data->xmat + 9 * id;  // the frame's y axis: (r[1], r[4], r[7])
+        return std::atan2(r[7], r[4]);
+    }
 
 private:
     void ready()
@@ -222,6 +244,7 @@ private:
     }
     void noteWarnings();
 
+    bool m_free;  ///< the free world: a free joint at each root instead of the planar one
     double m_gravity, m_dt, m_groundFriction = 0.8;
     std::vector<Body> m_bodies;
     std::vector<Box> m_boxes;
@@ -240,17 +263,20 @@ void MujocoEngine::writeBody(std::ostringstream& o, int b) const
     const Body& body = m_bodies[size_t(b)];
     const SimWorld::BodySpec& s = body.spec;
     Eigen::Vector2d pos = s.position;
-    double turn = s.angle;
+    double turn = s.angle, across = s.lateral;
     if (body.parentJoint >= 0 && m_joints[size_t(body.parentJoint)].a >= 0) {
         const SimWorld::BodySpec& p = m_bodies[size_t(m_joints[size_t(body.parentJoint)].a)].spec;
         pos = rot(-p.angle, s.position - p.position);
         turn = s.angle - p.angle;
+        across = s.lateral - p.lateral;  // a turn about y leaves y alone
     }
-    o << "<body name=\"b" << b << "\" pos=\"" << pos.x() << " 0 " << pos.y() << "\" axisangle=\"0 -1 0 " << turn
-      << "\">\n";
+    o << "<body name=\"b" << b << "\" pos=\"" << pos.x() << ' ' << across << ' ' << pos.y() << "\" axisangle=\"0 -1 0 "
+      << turn << "\">\n";
     o << "<inertial pos=\"" << s.com.x() << " 0 " << s.com.y() << "\" mass=\"" << s.mass << "\" diaginertia=\""
       << s.inertia << ' ' << s.inertia << ' ' << s.inertia << "\"/>\n";
-    if (body.parentJoint < 0) {
+    if (body.parentJoint < 0 && m_free) {
+        o << "<freejoint name=\"rf" << b << "\"/>\n";
+    } else if (body.parentJoint < 0) {
         // The planar root: slides along the world's x and z (given in the body's frame), then the hinge.
         const Eigen::Vector2d ex = rot(-s.angle, {1.0, 0.0}), ez = rot(-s.angle, {0.0, 1.0});
         o << "<joint name=\"rx" << b << "\" type=\"slide\" axis=\"" << ex.x() << " 0 " << ex.y() << "\"/>\n";
@@ -323,7 +349,8 @@ void MujocoEngine::build()
         const int self = int(&b - m_bodies.data());
         b.id = mj_name2id(m_model, mjOBJ_BODY, name("b", size_t(self)).c_str());
         const std::string hinge = b.parentJoint < 0 ? name("ra", size_t(self)) : name("j", size_t(b.parentJoint));
-        b.hingeAdr = m_model->jnt_qposadr[mj_name2id(m_model, mjOBJ_JOINT, hinge.c_str())];
+        const int hingeId = mj_name2id(m_model, mjOBJ_JOINT, hinge.c_str());
+        b.hingeAdr = hingeId >= 0 ? m_model->jnt_qposadr[hingeId] : -1;  // -1: a free root
     }
     for (Joint& j : m_joints) {
         const int id = mj_name2id(m_model, mjOBJ_JOINT, name("j", size_t(&j - m_joints.data())).c_str());
@@ -346,6 +373,10 @@ double MujocoEngine::angle(int body)
     double a = 0.0;
     for (int b = body; b >= 0;) {
         const Body& x = m_bodies[size_t(b)];
+        if (x.hingeAdr < 0) {  // a free root: its x axis's direction in the x-z plane
+            const mjtNum* r = m_data->xmat + 9 * x.id;
+            return a + std::atan2(r[6], r[0]);
+        }
         a += m_data->qpos[x.hingeAdr] - m_model->qpos0[x.hingeAdr];
         if (x.parentJoint < 0 || m_joints[size_t(x.parentJoint)].a < 0) {
             a += x.spec.angle;
@@ -359,6 +390,8 @@ double MujocoEngine::angle(int body)
 void MujocoEngine::step()
 {
     ready();
+    if (!t_warning.empty())
+        t_warning.clear();  // another world's, on this thread
     const int nq = m_model->nq, nv = m_model->nv;
     m_saved.resize(size_t(nq + 2 * nv));
     mju_copy(m_saved.data(), m_data->qpos, nq);
@@ -417,6 +450,8 @@ void MujocoEngine::noteWarnings()
     for (const auto& [kind, what] : kinds)
         if (m_data->warning[kind].number > 0) {
             m_warning = QStringLiteral("MuJoCo at %1 s: %2").arg(m_data->time).arg(QLatin1String(what));
+            if (!t_warning.empty())  // MuJoCo's own words, from this thread's last warning
+                m_warning += QStringLiteral(" (\"%1\")").arg(QString::fromStdString(t_warning).trimmed());
             return;
         }
 }
@@ -449,9 +484,9 @@ int MujocoEngine::groundContacts(std::span<SimWorld::Contact> out)
 
 }  // namespace
 
-std::unique_ptr<SimWorld::Engine> makeMujocoEngine(double gravity, double timeStep)
+std::unique_ptr<SimWorld::Engine> makeMujocoEngine(double gravity, double timeStep, bool free)
 {
-    return std::make_unique<MujocoEngine>(gravity, timeStep);
+    return std::make_unique<MujocoEngine>(gravity, timeStep, free);
 }
 
 }  // namespace gs
