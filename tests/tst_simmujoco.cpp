@@ -118,14 +118,12 @@ Walk walkNamed(const QString& name)
 /// Checks a walk's engines may disagree on, and why (docs/simulation.md#mujoco-against-box2d).
 QStringList knownDisagreement(const QString& name)
 {
-    // Servos this slow (D = 86 N m s/rad) hold the robot rigid on both feet: how its weight splits between the soles,
-    // and the torques the servos share around the loop through the floor, are statically indeterminate, decided by
-    // the contacts' compliance and the solver. Box2D's rigid contacts keep both soles loaded and its motors under
-    // their bound; in MuJoCo's soft contacts one sole carries under 1% of the weight for 0.9 s (off the ground, for
-    // the verdict) and the servos touch their stall torque. Both stay up and fail tracking and distance, which is
-    // what tst_simverdict asks of this walk.
+    // Servos this slow (D = 86 N m s/rad) hold the robot rigid on both feet: how its weight splits between the soles
+    // is statically indeterminate, decided by the contacts' compliance. Box2D's rigid contacts keep both soles
+    // loaded; in MuJoCo's soft ones one sole carries under 1% of the weight (off the ground, for the verdict) for
+    // about 0.9 s. Both stay up and fail tracking and distance, which is what tst_simverdict asks of this walk.
     if (name == QLatin1String("1 deg/s servos"))
-        return {QStringLiteral("stall_torque"), QStringLiteral("feet_down")};
+        return {QStringLiteral("feet_down")};
     return {};
 }
 

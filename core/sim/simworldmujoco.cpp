@@ -398,11 +398,12 @@ void MujocoEngine::step()
     mju_copy(m_saved.data() + nq, m_data->qvel, nv);
     mju_copy(m_saved.data() + nq + nv, m_data->qacc_warmstart, nv);
     const double t0 = m_data->time;
-    for (Joint& j : m_joints)
-        j.atBound = false;
     // The damper can end a step past the motor's bound (a load that turns the joint away from `speed` within the
-    // step): such a motor gives its bound outright and the step is taken again from the same state, until none is.
-    for (size_t pass = 0; pass <= m_joints.size(); ++pass) {
+    // step): such a motor gives its bound outright. A motor at its bound that ends the step past `speed` is the
+    // damper again. Each motor starts as it ended the last step (a held servo stays at its bound step after step),
+    // and the step is taken again from the same state until every motor is what its step says.
+    const size_t passes = 2 * m_joints.size();
+    for (size_t pass = 0; pass <= passes; ++pass) {
         if (pass > 0) {
             mju_copy(m_data->qpos, m_saved.data(), nq);
             mju_copy(m_data->qvel, m_saved.data() + nq, nv);
@@ -422,12 +423,16 @@ void MujocoEngine::step()
         }
         mj_step(m_model, m_data);  // the contacts and forces of the step's start, the state of its end
         bool again = false;
-        for (Joint& j : m_joints)
-            if (j.motor && !j.atBound &&
-                std::abs(j.damping * (j.speed - m_data->qvel[j.dof])) > j.maxTorque * (1.0 + 1e-12)) {
-                j.atBound = true;
+        for (Joint& j : m_joints) {
+            if (!j.motor || pass == passes)
+                continue;
+            const double gapEnd = j.speed - m_data->qvel[j.dof];
+            if (j.atBound ? gapEnd * j.boundTorque < 0.0  // passed `speed`
+                          : std::abs(j.damping * gapEnd) > j.maxTorque * (1.0 + 1e-12)) {
+                j.atBound = !j.atBound;
                 again = true;
             }
+        }
         if (!again)
             break;
     }
