@@ -45,7 +45,8 @@ gaitswarm_test(tst_sim LABELS fast SOURCES support/simwalks.h)
 gaitswarm_test(tst_tune LABELS slow)
 gaitswarm_test(tst_simverdict LABELS fast SOURCES support/simwalks.h)
 gaitswarm_test(tst_simrobust LABELS slow)
-gaitswarm_test(tst_simmujoco LABELS fast SOURCES support/simwalks.h)
+# About 5 s (twelve walks in two engines): slow.
+gaitswarm_test(tst_simmujoco LABELS slow SOURCES support/simwalks.h)
 # The robustness suite again in MuJoCo's sagittal world (the same source, the engine chosen by a definition).
 qt_add_executable(tst_simrobust_mujoco tst_simrobust.cpp)
 target_link_libraries(tst_simrobust_mujoco PRIVATE gaitswarm_core Qt6::Test gaitswarm_warnings)

@@ -18,6 +18,7 @@
 #include <functional>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 using namespace gs;
 using namespace gs::test;
@@ -454,6 +455,24 @@ private Q_SLOTS:
         s.world = SimWorldKind::Free;
         QCOMPARE(s.validate(),
                  QStringLiteral("sim.world = \"free\": needs sim.engine = \"mujoco\" (Box2D's world is planar)"));
+    }
+
+    /// Two MuJoCo simulations at once on two threads give what each gives alone (the models are built one at a time,
+    /// MuJoCo's warnings are kept per thread).
+    void simulationsOnTwoThreadsMatch()
+    {
+        const Gait& g = builtInWalk();
+        SimSettings one, other;
+        one.engine = other.engine = SimEngine::MuJoCo;
+        other.friction = 0.3;
+        const QByteArray alone[2] = {simToCsv(simulate(g, one)), simToCsv(simulate(g, other))};
+        QByteArray together[2];
+        {
+            std::jthread a([&] { together[0] = simToCsv(simulate(g, one)); });
+            std::jthread b([&] { together[1] = simToCsv(simulate(g, other)); });
+        }
+        QCOMPARE(together[0], alone[0]);
+        QCOMPARE(together[1], alone[1]);
     }
 
     /// sim.engine is a field: named in a refusal, read from its name.
