@@ -5,8 +5,8 @@
 //
 // Keys set SimSettings for a what-if: ts (time step, s), vi / pi (velocity / position iterations), scale (length
 // scale), mu (friction), gain (servo position gain, 1/s), ff (0/1 velocity feedforward), stall (N m, every joint),
-// speed (deg/s, every joint), settle (s), engine (0 Box2D, 1 MuJoCo's sagittal world). Each run prints one line: the
-// walk, its outcome and the figures.
+// speed (deg/s, every joint), settle (s), engine (0 Box2D, 1 MuJoCo), world (MuJoCo's: 0 sagittal, 1 free). Each
+// run prints one line: the walk, its outcome and the figures.
 
 #include "gait/gaitgenerator.h"
 #include "io/projectfile.h"
@@ -56,6 +56,8 @@ bool apply(gs::SimSettings& s, const std::string& key, double v)
         s.settleTime = v;
     else if (key == "engine")
         s.engine = v != 0.0 ? gs::SimEngine::MuJoCo : gs::SimEngine::Box2D;
+    else if (key == "world")
+        s.world = v != 0.0 ? gs::SimWorldKind::Free : gs::SimWorldKind::Sagittal;
     else if (key == "stall" || key == "speed") {
         for (size_t j = 0; j < 6; ++j)
             (key == "stall" ? s.servo.stallTorqueOverride : s.servo.maxSpeedOverride)[j] =
