@@ -18,6 +18,7 @@
 #include <functional>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 using namespace gs;
 using namespace gs::test;
@@ -118,14 +119,12 @@ Walk walkNamed(const QString& name)
 /// Checks a walk's engines may disagree on, and why (docs/simulation.md#mujoco-against-box2d).
 QStringList knownDisagreement(const QString& name)
 {
-    // Servos this slow (D = 86 N m s/rad) hold the robot rigid on both feet: how its weight splits between the soles,
-    // and the torques the servos share around the loop through the floor, are statically indeterminate, decided by
-    // the contacts' compliance and the solver. Box2D's rigid contacts keep both soles loaded and its motors under
-    // their bound; in MuJoCo's soft contacts one sole carries under 1% of the weight for 0.9 s (off the ground, for
-    // the verdict) and the servos touch their stall torque. Both stay up and fail tracking and distance, which is
-    // what tst_simverdict asks of this walk.
+    // Servos this slow (D = 86 N m s/rad) hold the robot rigid on both feet: how its weight splits between the soles
+    // is statically indeterminate, decided by the contacts' compliance. Box2D's rigid contacts keep both soles
+    // loaded; in MuJoCo's soft ones one sole carries under 1% of the weight (off the ground, for the verdict) for
+    // about 0.9 s. Both stay up and fail tracking and distance, which is what tst_simverdict asks of this walk.
     if (name == QLatin1String("1 deg/s servos"))
-        return {QStringLiteral("stall_torque"), QStringLiteral("feet_down")};
+        return {QStringLiteral("feet_down")};
     return {};
 }
 
@@ -429,6 +428,51 @@ private Q_SLOTS:
         w.step();
         QVERIFY2(w.warning().contains(QLatin1String("unstable")), qPrintable(w.warning()));
         QVERIFY(w.position(block).allFinite());  // MuJoCo reset its state
+    }
+
+    /// The free world (a free joint at the torso, the legs 6 cm apart): the crouch stands on its two feet, and the
+    /// built-in walk, which has no lateral balance (no weight shift over the stance foot), falls sideways there
+    /// while it walks in the sagittal world.
+    void walkWithoutLateralBalanceFallsSidewaysInTheFreeWorld()
+    {
+        SimSettings s;
+        s.engine = SimEngine::MuJoCo;
+        s.world = SimWorldKind::Free;
+        const SimReport stand = simulate(holdPose(defaultRobot(), pose(0.35, -0.7, 0.35), 2.0), s).report;
+        QVERIFY2(!stand.fell, qPrintable(stand.fallPart));
+        QVERIFY2(std::abs(stand.maxTorsoRoll) < 1.0 * kDeg, qPrintable(QString::number(stand.maxTorsoRoll / kDeg)));
+        const SimReport free = simulate(builtInWalk(), s).report;
+        qInfo("free world: %s; max roll %.1f deg", qPrintable(figures(free)), free.maxTorsoRoll / kDeg);
+        QVERIFY(free.fell);
+        QVERIFY2(free.fallDirection == FallDirection::Left || free.fallDirection == FallDirection::Right,
+                 qPrintable(fallDirectionName(free.fallDirection)));
+        QVERIFY(std::abs(free.maxTorsoRoll) > 20.0 * kDeg);
+        s.world = SimWorldKind::Sagittal;
+        const SimReport sagittal = simulate(builtInWalk(), s).report;
+        QVERIFY(sagittal.ok());
+        QCOMPARE(sagittal.maxTorsoRoll, 0.0);
+        s.engine = SimEngine::Box2D;
+        s.world = SimWorldKind::Free;
+        QCOMPARE(s.validate(),
+                 QStringLiteral("sim.world = \"free\": needs sim.engine = \"mujoco\" (Box2D's world is planar)"));
+    }
+
+    /// Two MuJoCo simulations at once on two threads give what each gives alone (the models are built one at a time,
+    /// MuJoCo's warnings are kept per thread).
+    void simulationsOnTwoThreadsMatch()
+    {
+        const Gait& g = builtInWalk();
+        SimSettings one, other;
+        one.engine = other.engine = SimEngine::MuJoCo;
+        other.friction = 0.3;
+        const QByteArray alone[2] = {simToCsv(simulate(g, one)), simToCsv(simulate(g, other))};
+        QByteArray together[2];
+        {
+            std::jthread a([&] { together[0] = simToCsv(simulate(g, one)); });
+            std::jthread b([&] { together[1] = simToCsv(simulate(g, other)); });
+        }
+        QCOMPARE(together[0], alone[0]);
+        QCOMPARE(together[1], alone[1]);
     }
 
     /// sim.engine is a field: named in a refusal, read from its name.
