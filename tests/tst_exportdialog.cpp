@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSpinBox>
@@ -77,6 +78,39 @@ private Q_SLOTS:
         QCOMPARE(f.readAll(), d.result().text);
         QCOMPARE(d.result().text, exportWalk(gait, gait.robot, d.request()).text);
         QVERIFY(d.result().text.contains("walk.json"));
+        QVERIFY(d.status()->text().startsWith(QStringLiteral("Written ")));
+    }
+
+    void aFlaggedWalkIsExportedOnlyWhenTheUserSaysSo()
+    {
+        // What `stream` refuses without --force, the dialog asks about, as Robot link > Play does.
+        Gait gait = test::builtInWalk(test::pwmRobot());
+        gait.quality.framesNotConverged = 3;
+        QVERIFY(!gait.quality.ok());
+        ExportDialog d(gait, QStringLiteral("walk.json"));
+        d.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&d));
+        QVERIFY2(d.status()->text().contains(QStringLiteral("This walk is flagged (3 frames not converged")),
+                 qPrintable(d.status()->text()));
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("walk.h"));
+        QTest::keyClicks(d.path(), path);
+        const auto answerWith = [&](QMessageBox::StandardButton button) {
+            QString asked;
+            QTimer::singleShot(0, &d, [&asked, button] {
+                if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                    asked = box->text();
+                    box->button(button)->click();
+                }
+            });
+            QTest::mouseClick(d.exportButton(), Qt::LeftButton);
+            return asked;
+        };
+        QVERIFY(answerWith(QMessageBox::Cancel).contains(QStringLiteral("Export it anyway?")));
+        QVERIFY(!QFile::exists(path));
+        QVERIFY(d.status()->text().startsWith(QStringLiteral("Not written: the walk is flagged")));
+        QVERIFY(answerWith(QMessageBox::Yes).contains(QStringLiteral("3 of 465 frames did not converge")));
+        QVERIFY(QFile::exists(path));
         QVERIFY(d.status()->text().startsWith(QStringLiteral("Written ")));
     }
 

@@ -2,6 +2,8 @@
 // shown but not importable, a joint chosen in a combo re-importing with it, and re-importing into a project.
 
 #include "io/projectfile.h"
+#include "io/projectsizing.h"
+#include "io/robotfile.h"
 #include "urdfimportdialog.h"
 #include "urdfpreview.h"
 
@@ -23,6 +25,7 @@ private Q_SLOTS:
     void aRefusalCannotBeImported();
     void aComboChoiceReimports();
     void reimportKeepsTheGait();
+    void aNewProjectGetsAWalkSizedToTheRobot();
 };
 
 void TestUrdfDialog::showsTheDetectedMapping()
@@ -88,6 +91,30 @@ void TestUrdfDialog::reimportKeepsTheGait()
     QCOMPARE(again->gait.steps, 7);
     QCOMPARE(again->robot.biped.thigh.length, 0.11);
     QVERIFY(!UrdfImportDialog::reimported(p, *b.robot));  // another URDF: a new project
+}
+
+void TestUrdfDialog::aNewProjectGetsAWalkSizedToTheRobot()
+{
+    // The full-size robot (a 59 kg humanoid's numbers): the built-in walk's 0.3 m robot's settings scaled to its
+    // legs, the note saying so; re-importing the project's own URDF keeps what the user set.
+    const UrdfImport full = importUrdf(kDir + "fullsize.urdf");
+    QVERIFY2(full.robot, qPrintable(full.refusal));
+    const UrdfImportDialog::ImportedProject fresh = UrdfImportDialog::importedProject(defaultProject(), *full.robot);
+    QVERIFY(fresh.isNew);
+    QCOMPARE(fresh.project.robot, *full.robot);
+    const double scale = legLength(full.robot->biped) / legLength(defaultRobot().biped);
+    QVERIFY(scale > 2.0);
+    QCOMPARE(fresh.project.gait, projectSizedTo(*full.robot).project.gait);
+    QVERIFY(fresh.project.gait.comHeight > 2.0 * defaultProject().gait.comHeight);
+    QCOMPARE(fresh.project.gait.stepLength, defaultProject().gait.stepLength * scale);
+    QVERIFY(fresh.project.gait.period > defaultProject().gait.period);
+    QVERIFY2(!fresh.note.isEmpty(), "the note says what was scaled");
+    Project mine = fresh.project;
+    mine.gait.steps = 9;
+    const UrdfImportDialog::ImportedProject again = UrdfImportDialog::importedProject(mine, *full.robot);
+    QVERIFY(!again.isNew);
+    QCOMPARE(again.project.gait.steps, 9);
+    QVERIFY(again.note.isEmpty());
 }
 
 QTEST_MAIN(TestUrdfDialog)

@@ -156,7 +156,12 @@ void ExportDialog::refresh()
         QStringList lines = QString::fromUtf8(m_result.text).split(u'\n');
         lines = lines.mid(0, kPreviewLines);
         m_preview->setPlainText(lines.join(u'\n'));
-        m_status->setText(m_result.notes.join(u'\n'));
+        QStringList notes = m_result.notes;
+        if (const QualityReport& q = m_gait.quality; !q.ok())
+            notes << tr("This walk is flagged (%1 frames not converged, %2 unstable): Export asks before it writes.")
+                         .arg(q.framesNotConverged)
+                         .arg(q.framesUnstable);
+        m_status->setText(notes.join(u'\n'));
     } else {
         m_preview->setPlainText(tr("Nothing can be written:\n%1").arg(m_result.error));
         m_status->setText(m_result.error);
@@ -173,6 +178,30 @@ bool ExportDialog::write()
     if (!m_result.ok() || m_path->text().isEmpty()) {
         m_status->setText(m_result.ok() ? tr("Choose a file to write") : m_result.error);
         return false;
+    }
+    // What `stream` refuses, the export refuses (exportStreamRefusal): a walk the line cannot carry, always; a
+    // flagged walk unless the user says so, as Robot link > Play asks.
+    const ExportRequest r = request();
+    if (const QString e = exportStreamRefusal(m_gait, m_gait.robot, r, true, m_name); !e.isEmpty()) {
+        m_status->setText(e);
+        return false;
+    }
+    if (!exportStreamRefusal(m_gait, m_gait.robot, r, false, m_name).isEmpty()) {
+        const QualityReport& q = m_gait.quality;
+        const auto answer = QMessageBox::warning(
+            this, tr("Flagged walk"),
+            tr("This walk is flagged: %1 of %2 frames did not converge, %3 are unstable (the centre of mass leaves "
+               "the support polygon): the robot may fall. Export it anyway?")
+                .arg(q.framesNotConverged)
+                .arg(m_gait.frames.size())
+                .arg(q.framesUnstable),
+            QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
+        if (answer != QMessageBox::Yes) {
+            m_status->setText(tr("Not written: the walk is flagged (%1 frames not converged, %2 unstable)")
+                                  .arg(q.framesNotConverged)
+                                  .arg(q.framesUnstable));
+            return false;
+        }
     }
     if (const QString e = writeFileAtomically(m_path->text(), m_result.text); !e.isEmpty()) {
         m_status->setText(e);

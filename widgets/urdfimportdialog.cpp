@@ -1,5 +1,6 @@
 #include "urdfimportdialog.h"
 
+#include "io/projectsizing.h"
 #include "urdf/urdfimportreport.h"
 #include "urdfpreview.h"
 
@@ -93,6 +94,15 @@ void UrdfImportDialog::fillBoxes()
         m_boxes[i]->setCurrentIndex(m_result.robot ? int(revolute.indexOf(m_result.projection.joints[i].urdfJoint))
                                                    : -1);
     }
+}
+
+UrdfImportDialog::ImportedProject UrdfImportDialog::importedProject(const Project& current,
+                                                                    const RobotDescription& robot)
+{
+    if (std::optional<Project> again = reimported(current, robot))
+        return {std::move(*again), false, QString()};
+    SizedProject sized = projectSizedTo(robot);
+    return {std::move(sized.project), true, sized.note};
 }
 
 std::optional<Project> UrdfImportDialog::reimported(const Project& current, const RobotDescription& robot)

@@ -36,6 +36,15 @@ public:
     /// caller opens a new project on the robot).
     static std::optional<Project> reimported(const Project& current, const RobotDescription& robot);
 
+    /// What an import opens: the reimported project, or else (`isNew`) the built-in project on the robot, its walk
+    /// sized to it by dynamic similarity (core/io/projectsizing.h), `note` saying how.
+    struct ImportedProject {
+        Project project;
+        bool isNew = false;
+        QString note;  ///< empty when nothing was scaled
+    };
+    static ImportedProject importedProject(const Project& current, const RobotDescription& robot);
+
 private:
     void runImport(const JointMap& map);
     void fillBoxes();

@@ -63,8 +63,9 @@ bool MainWindow::openFile(const QString& path, bool ask)
     return true;
 }
 
-/// File > Import URDF...: a new project on the imported robot, or, re-importing the project's own URDF, the project
-/// with its robot replaced (its gait settings kept). One undo step either way; the walk regenerates at once.
+/// File > Import URDF...: a new project on the imported robot, its walk sized to it (the status line says how), or,
+/// re-importing the project's own URDF, the project with its robot replaced (its gait settings kept). One undo step
+/// either way; the walk regenerates at once.
 void MainWindow::importUrdf()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Import URDF"), m_settings->lastFolder(),
@@ -74,14 +75,16 @@ void MainWindow::importUrdf()
     UrdfImportDialog dialog(path, this);
     if (dialog.exec() != QDialog::Accepted || !dialog.result().robot)
         return;
-    std::optional<Project> next = UrdfImportDialog::reimported(m_model->project(), *dialog.result().robot);
-    if (!next && maybeSave()) {
+    const UrdfImportDialog::ImportedProject next =
+        UrdfImportDialog::importedProject(m_model->project(), *dialog.result().robot);
+    if (next.isNew) {
+        if (!maybeSave())
+            return;
         m_model->newProject();
-        next = m_model->project();
-        next->robot = *dialog.result().robot;
     }
-    if (next)
-        m_model->editProject(*next, tr("Import URDF"));
+    m_model->editProject(next.project, tr("Import URDF"));
+    if (!next.note.isEmpty())
+        statusBar()->showMessage(tr("The walk sized to the robot: %1").arg(next.note), 10000);
 }
 
 bool MainWindow::save() { return m_model->filePath().isEmpty() ? saveAs() : saveTo(m_model->filePath()); }
