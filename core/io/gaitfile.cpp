@@ -165,129 +165,106 @@ QString saveGait(const Gait& gait, const QString& path)
     return writeFilesAtomically(files);
 }
 
-GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
+namespace {
+
+/// `o[key]` as [x, y] (the path names it); zero after an error.
+Eigen::Vector2d readPair(JsonReader& r, const QJsonObject& o, const char* key, const QString& path)
 {
-    JsonReader r(fileLabel);
-    const std::optional<QJsonObject> root = r.parse(json);
-    if (!root)
-        return {std::nullopt, r.error()};
-    r.onlyKeys(*root, QString(),
-               {"format", "version", "robot", "gait", "pso", "cancelled", "quality", "joints", "frames"});
-    const int version = readFormatHeader(r, *root, "gaitswarm-gait", kOldestGaitFormatVersion, kGaitFormatVersion);
-    if (!r.ok())
-        return {std::nullopt, r.error()};
-    Gait g;
-    RobotLoad robot = parseRobot(r.object(*root, "robot", QString()), fileLabel, QStringLiteral("robot"));
-    if (!robot.robot)
-        return {std::nullopt, r.ok() ? robot.error : r.error()};
-    g.robot = *robot.robot;
-    if (const ParametersRead read = readGaitParameters(*root, fileLabel, g.parameters, version >= 2); !read.ok())
-        return {std::nullopt, read.error};
-    if (const FieldErrors e = g.parameters.validateFor(g.robot); !e.empty())
-        return {std::nullopt, formatErrors(e, fileLabel)};
-    if (root->contains(QLatin1String("cancelled")) && !root->value(QLatin1String("cancelled")).isBool())
-        r.fail(QStringLiteral("cancelled"), root->value(QLatin1String("cancelled")),
-               QStringLiteral("must be true or false"));
-    g.cancelled = root->value(QLatin1String("cancelled")).toBool();
-    const QJsonArray frames = r.array(*root, "frames", QString());
-    for (qsizetype i = 0; r.ok() && i < frames.size(); ++i) {
-        const QString path = JsonReader::index(QStringLiteral("frames"), i);
-        if (!frames[i].isObject()) {
-            r.fail(path, frames[i], QStringLiteral("must be an object"));
-            break;
-        }
-        const QJsonObject o = frames[i].toObject();
-        r.onlyKeys(o, path,
-                   {"time_s",
-                    "phase",
-                    "step",
-                    "stance",
-                    "stance_foot_x",
-                    "angles_deg",
-                    "com_ref",
-                    "com",
-                    "swing_ref",
-                    "swing",
-                    "zmp_ref_x",
-                    "zmp_x",
-                    "support_x",
-                    "com_margin_m",
-                    "zmp_margin_m",
-                    "ankle_torque_nm",
-                    "status",
-                    "residual_m",
-                    "angle_residual_deg",
-                    "iterations",
-                    "evaluations"});
-        GaitFrame f;
-        f.time = r.number(o, "time_s", path);
-        const auto phase = phaseFromName(r.string(o, "phase", path));
-        if (r.ok() && !phase)
-            r.fail(JsonReader::join(path, QStringLiteral("phase")), o.value(QLatin1String("phase")),
-                   QStringLiteral("expected double, single_left or single_right"));
-        f.phase = phase.value_or(GaitPhase::DoubleSupport);
-        f.step = r.integer(o, "step", path);
-        const QString stance = r.string(o, "stance", path);
-        if (r.ok() && stance != QLatin1String("left") && stance != QLatin1String("right"))
-            r.fail(JsonReader::join(path, QStringLiteral("stance")), o.value(QLatin1String("stance")),
-                   QStringLiteral("expected left or right"));
-        f.stance = stance == QLatin1String("right") ? Side::Right : Side::Left;
-        f.stanceX = r.number(o, "stance_foot_x", path);
-        const QJsonArray angles = r.array(o, "angles_deg", path);
-        if (r.ok() && angles.size() != BipedModel::kDof)
-            r.fail(JsonReader::join(path, QStringLiteral("angles_deg")), QJsonValue(angles),
-                   QStringLiteral("must hold 6 angles"));
-        f.angles.resize(BipedModel::kDof);
-        for (int j = 0; r.ok() && j < BipedModel::kDof; ++j)
-            f.angles[j] =
-                r.numberAt(angles[j], JsonReader::index(JsonReader::join(path, QStringLiteral("angles_deg")), j)) *
-                kRadPerDeg;
-        auto vec = [&](const char* key) {
-            const QJsonArray a = r.array(o, key, path);
-            if (r.ok() && a.size() != 2)
-                r.fail(JsonReader::join(path, QString::fromLatin1(key)), QJsonValue(a),
-                       QStringLiteral("must be [x, y]"));
-            const QString p = JsonReader::join(path, QString::fromLatin1(key));
-            return r.ok() ? Eigen::Vector2d(r.numberAt(a[0], JsonReader::index(p, 0)),
-                                            r.numberAt(a[1], JsonReader::index(p, 1)))
-                          : Eigen::Vector2d::Zero();
-        };
-        f.comRef = vec("com_ref");
-        f.com = vec("com");
-        f.swingRef = vec("swing_ref");
-        f.swing = vec("swing");
-        f.zmpRef = r.number(o, "zmp_ref_x", path);
-        f.zmp = r.number(o, "zmp_x", path);
-        const Eigen::Vector2d support = vec("support_x");
-        f.supportMin = support.x();
-        f.supportMax = support.y();
-        f.comMargin = r.number(o, "com_margin_m", path);
-        f.zmpMargin = r.number(o, "zmp_margin_m", path);
-        f.ankleTorque = r.number(o, "ankle_torque_nm", path);
-        const auto status = stopReasonFromString(r.string(o, "status", path));
-        if (r.ok() && !status)
-            r.fail(JsonReader::join(path, QStringLiteral("status")), o.value(QLatin1String("status")),
-                   QStringLiteral("unknown status"));
-        f.status = status.value_or(StopReason::InvalidInput);
-        f.residual = r.number(o, "residual_m", path);
-        f.angleResidual = r.number(o, "angle_residual_deg", path) * kRadPerDeg;
-        f.iterations = r.integer(o, "iterations", path);
-        f.evaluations = r.integer64(o, "evaluations", path);
-        r.nonNegative(f.iterations, JsonReader::join(path, QStringLiteral("iterations")));
-        r.nonNegative(double(f.evaluations), JsonReader::join(path, QStringLiteral("evaluations")));
-        g.frames.push_back(f);
-    }
-    if (!r.ok())
-        return {std::nullopt, r.error()};
-    // The stored report, as written (evaluateFrames() recomputes one from the angles, for a check).
-    const QJsonObject q = r.object(*root, "quality", QString());
+    const QJsonArray a = r.array(o, key, path);
+    if (r.ok() && a.size() != 2)
+        r.fail(JsonReader::join(path, QString::fromLatin1(key)), QJsonValue(a), QStringLiteral("must be [x, y]"));
+    const QString p = JsonReader::join(path, QString::fromLatin1(key));
+    return r.ok()
+               ? Eigen::Vector2d(r.numberAt(a[0], JsonReader::index(p, 0)), r.numberAt(a[1], JsonReader::index(p, 1)))
+               : Eigen::Vector2d::Zero();
+}
+
+/// One frame of a gait file, `path` its place ("frames[3]").
+GaitFrame readFrame(JsonReader& r, const QJsonObject& o, const QString& path)
+{
+    r.onlyKeys(o, path,
+               {"time_s",
+                "phase",
+                "step",
+                "stance",
+                "stance_foot_x",
+                "angles_deg",
+                "com_ref",
+                "com",
+                "swing_ref",
+                "swing",
+                "zmp_ref_x",
+                "zmp_x",
+                "support_x",
+                "com_margin_m",
+                "zmp_margin_m",
+                "ankle_torque_nm",
+                "status",
+                "residual_m",
+                "angle_residual_deg",
+                "iterations",
+                "evaluations"});
+    GaitFrame f;
+    f.time = r.number(o, "time_s", path);
+    const auto phase = phaseFromName(r.string(o, "phase", path));
+    if (r.ok() && !phase)
+        r.fail(JsonReader::join(path, QStringLiteral("phase")), o.value(QLatin1String("phase")),
+               QStringLiteral("expected double, single_left or single_right"));
+    f.phase = phase.value_or(GaitPhase::DoubleSupport);
+    f.step = r.integer(o, "step", path);
+    const QString stance = r.string(o, "stance", path);
+    if (r.ok() && stance != QLatin1String("left") && stance != QLatin1String("right"))
+        r.fail(JsonReader::join(path, QStringLiteral("stance")), o.value(QLatin1String("stance")),
+               QStringLiteral("expected left or right"));
+    f.stance = stance == QLatin1String("right") ? Side::Right : Side::Left;
+    f.stanceX = r.number(o, "stance_foot_x", path);
+    const QJsonArray angles = r.array(o, "angles_deg", path);
+    if (r.ok() && angles.size() != BipedModel::kDof)
+        r.fail(JsonReader::join(path, QStringLiteral("angles_deg")), QJsonValue(angles),
+               QStringLiteral("must hold 6 angles"));
+    f.angles.resize(BipedModel::kDof);
+    for (int j = 0; r.ok() && j < BipedModel::kDof; ++j)
+        f.angles[j] =
+            r.numberAt(angles[j], JsonReader::index(JsonReader::join(path, QStringLiteral("angles_deg")), j)) *
+            kRadPerDeg;
+    const auto vec = [&](const char* key) { return readPair(r, o, key, path); };
+    f.comRef = vec("com_ref");
+    f.com = vec("com");
+    f.swingRef = vec("swing_ref");
+    f.swing = vec("swing");
+    f.zmpRef = r.number(o, "zmp_ref_x", path);
+    f.zmp = r.number(o, "zmp_x", path);
+    const Eigen::Vector2d support = vec("support_x");
+    f.supportMin = support.x();
+    f.supportMax = support.y();
+    f.comMargin = r.number(o, "com_margin_m", path);
+    f.zmpMargin = r.number(o, "zmp_margin_m", path);
+    f.ankleTorque = r.number(o, "ankle_torque_nm", path);
+    const auto status = stopReasonFromString(r.string(o, "status", path));
+    if (r.ok() && !status)
+        r.fail(JsonReader::join(path, QStringLiteral("status")), o.value(QLatin1String("status")),
+               QStringLiteral("unknown status"));
+    f.status = status.value_or(StopReason::InvalidInput);
+    f.residual = r.number(o, "residual_m", path);
+    f.angleResidual = r.number(o, "angle_residual_deg", path) * kRadPerDeg;
+    f.iterations = r.integer(o, "iterations", path);
+    f.evaluations = r.integer64(o, "evaluations", path);
+    r.nonNegative(f.iterations, JsonReader::join(path, QStringLiteral("iterations")));
+    r.nonNegative(double(f.evaluations), JsonReader::join(path, QStringLiteral("evaluations")));
+    return f;
+}
+
+/// The stored quality report, as written (evaluateFrames() recomputes one from the angles, for a check).
+QualityReport readQuality(JsonReader& r, const QJsonObject& root, size_t frameCount)
+{
+    const QJsonObject q = r.object(root, "quality", QString());
     const QString qp = QStringLiteral("quality");
     r.onlyKeys(q, qp,
                {"ok", "not_converged_at_limit", "frames", "frames_not_converged", "frames_unstable",
                 "frames_zmp_outside", "frames_over_speed", "max_com_error_m", "max_swing_error_m", "min_com_margin_m",
                 "min_zmp_margin_m", "max_joint_step_deg", "max_joint_speed_deg_s", "max_reroot_jump_m", "evaluations",
                 "time_ms"});
-    QualityReport& rep = g.quality;
+    QualityReport rep;
     rep.frames = r.integer(q, "frames", qp);
     rep.framesNotConverged = r.integer(q, "frames_not_converged", qp);
     rep.framesUnstable = r.integer(q, "frames_unstable", qp);
@@ -325,9 +302,50 @@ GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
                                      {"frames_over_speed", rep.framesOverSpeed}})
         r.nonNegative(value, JsonReader::join(qp, QLatin1String(key)));
     r.nonNegative(double(rep.evaluations), QStringLiteral("quality.evaluations"));
-    if (r.ok() && rep.frames != int(g.frames.size()))
+    if (r.ok() && rep.frames != int(frameCount))
         r.fail(QStringLiteral("quality.frames"), q.value(QLatin1String("frames")),
-               QStringLiteral("the file holds %1 frames").arg(g.frames.size()));
+               QStringLiteral("the file holds %1 frames").arg(frameCount));
+    return rep;
+}
+
+}  // namespace
+
+GaitLoad parseGaitJson(const QByteArray& json, const QString& fileLabel)
+{
+    JsonReader r(fileLabel);
+    const std::optional<QJsonObject> root = r.parse(json);
+    if (!root)
+        return {std::nullopt, r.error()};
+    r.onlyKeys(*root, QString(),
+               {"format", "version", "robot", "gait", "pso", "cancelled", "quality", "joints", "frames"});
+    const int version = readFormatHeader(r, *root, "gaitswarm-gait", kOldestGaitFormatVersion, kGaitFormatVersion);
+    if (!r.ok())
+        return {std::nullopt, r.error()};
+    Gait g;
+    RobotLoad robot = parseRobot(r.object(*root, "robot", QString()), fileLabel, QStringLiteral("robot"));
+    if (!robot.robot)
+        return {std::nullopt, r.ok() ? robot.error : r.error()};
+    g.robot = *robot.robot;
+    if (const ParametersRead read = readGaitParameters(*root, fileLabel, g.parameters, version >= 2); !read.ok())
+        return {std::nullopt, read.error};
+    if (const FieldErrors e = g.parameters.validateFor(g.robot); !e.empty())
+        return {std::nullopt, formatErrors(e, fileLabel)};
+    if (root->contains(QLatin1String("cancelled")) && !root->value(QLatin1String("cancelled")).isBool())
+        r.fail(QStringLiteral("cancelled"), root->value(QLatin1String("cancelled")),
+               QStringLiteral("must be true or false"));
+    g.cancelled = root->value(QLatin1String("cancelled")).toBool();
+    const QJsonArray frames = r.array(*root, "frames", QString());
+    for (qsizetype i = 0; r.ok() && i < frames.size(); ++i) {
+        const QString path = JsonReader::index(QStringLiteral("frames"), i);
+        if (!frames[i].isObject()) {
+            r.fail(path, frames[i], QStringLiteral("must be an object"));
+            break;
+        }
+        g.frames.push_back(readFrame(r, frames[i].toObject(), path));
+    }
+    if (!r.ok())
+        return {std::nullopt, r.error()};
+    g.quality = readQuality(r, *root, g.frames.size());
     if (!r.ok())
         return {std::nullopt, r.error()};
     // What the file claims, against what its robot, parameters, times and angles give (io/gaitcheck.h).
