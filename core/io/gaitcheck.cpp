@@ -98,9 +98,72 @@ long long gaitFrameCount(const RobotDescription& robot, const GaitParameters& pa
     return (long long)std::floor(plan.duration() * parameters.rate + 1e-9) + 1;
 }
 
-QString checkGait(const Gait& g, const QString& fileLabel)
+namespace {
+
+/// What a stored frame is checked against: the joints' limits and the solver's tolerances.
+struct FrameCheck {
+    Eigen::VectorXd lower, upper;  ///< rad
+    double tol = 0.0;              ///< m
+    double angleTol = 0.0;         ///< rad
+};
+
+/// Stored frame `s` (index i) against `r`, the same frame recomputed from its time and angles.
+void checkFrame(Problems& p, size_t i, const GaitFrame& s, const GaitFrame& r, const FrameCheck& c)
 {
-    Problems p(fileLabel);
+    for (int j = 0; j < s.angles.size(); ++j)
+        if (!(s.angles[j] >= c.lower[j] - kTolerance && s.angles[j] <= c.upper[j] + kTolerance))
+            p.add(QStringLiteral("frames[%1].angles_deg[%2]").arg(i).arg(j), formatConverted(s.angles[j] / kRadPerDeg),
+                  QStringLiteral("outside the joint's limits [%1, %2] degrees")
+                      .arg(formatConverted(c.lower[j] / kRadPerDeg), formatConverted(c.upper[j] / kRadPerDeg)));
+    if (s.phase != r.phase || s.step != r.step || s.stance != r.stance || !same(s.stanceX, r.stanceX))
+        p.add(frame(i, "phase"),
+              QStringLiteral("%1, step %2, %3 stance at %4 m")
+                  .arg(phaseName(s.phase))
+                  .arg(s.step)
+                  .arg(sideName(s.stance), formatValue(s.stanceX)),
+              QStringLiteral("the walk plan has %1, step %2, %3 stance at %4 m at %5 s")
+                  .arg(phaseName(r.phase))
+                  .arg(r.step)
+                  .arg(sideName(r.stance), formatValue(r.stanceX), formatValue(s.time)));
+    const auto point = [&](const char* key, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* what) {
+        if (!same(a, b))
+            p.add(frame(i, key), pair(a), QStringLiteral("%1 %2").arg(QLatin1String(what), pair(b)));
+    };
+    point("com", s.com, r.com, "the angles put the COM at");
+    point("swing", s.swing, r.swing, "the angles put the swing foot at");
+    point("com_ref", s.comRef, r.comRef, "the walk plan has");
+    point("swing_ref", s.swingRef, r.swingRef, "the walk plan has");
+    const auto value = [&](const char* key, double a, double b) {
+        if (!same(a, b))
+            p.add(frame(i, key), formatValue(a), QStringLiteral("recomputed: %1").arg(formatValue(b)));
+    };
+    value("zmp_ref_x", s.zmpRef, r.zmpRef);
+    value("zmp_x", s.zmp, r.zmp);
+    value("support_x[0]", s.supportMin, r.supportMin);
+    value("support_x[1]", s.supportMax, r.supportMax);
+    value("com_margin_m", s.comMargin, r.comMargin);
+    value("zmp_margin_m", s.zmpMargin, r.zmpMargin);
+    value("ankle_torque_nm", s.ankleTorque, r.ankleTorque);
+    // The solver's status against its own tolerance: the point errors recomputed, the angle error as stored.
+    const double pointError = std::max((r.com - r.comRef).norm(), (r.swing - r.swingRef).norm());
+    if (!same(s.residual, pointError))
+        p.add(frame(i, "residual_m"), formatValue(s.residual),
+              QStringLiteral("the angles are %1 m from the targets").arg(formatValue(pointError)));
+    if (s.status == StopReason::Converged && pointError > c.tol * (1.0 + kTolerance))
+        p.add(frame(i, "status"), QStringLiteral("\"converged\""),
+              QStringLiteral("the angles are %1 m from the targets, more than the tolerance %2 m")
+                  .arg(formatValue(pointError), formatValue(c.tol)));
+    if (s.status == StopReason::Converged && !(s.angleResidual <= c.angleTol * (1.0 + kTolerance)))
+        p.add(frame(i, "status"), QStringLiteral("\"converged\""),
+              QStringLiteral("angle_residual_deg %1 is more than the angle tolerance %2 degrees")
+                  .arg(formatConverted(s.angleResidual / kRadPerDeg), formatConverted(c.angleTol / kRadPerDeg)));
+    if (s.angleResidual < 0.0 || s.residual < 0.0)
+        p.add(frame(i, "residual_m"), formatValue(s.residual), QStringLiteral("a residual is never negative"));
+}
+
+/// The frame count against the parameters' walk, and frame i at i / rate (the last one at the plan's end).
+void checkCountAndTimes(const Gait& g, Problems& p)
+{
     const size_t n = g.frames.size();
     const long long expected = gaitFrameCount(g.robot, g.parameters);
     if (n > size_t(kMaxGaitFrames))
@@ -112,8 +175,7 @@ QString checkGait(const Gait& g, const QString& fileLabel)
                   .arg(expected)
                   .arg(g.cancelled ? QStringLiteral(" (a cancelled walk holds at most as many)") : QString()));
     if (!p.text().isEmpty())
-        return p.text();
-
+        return;
     // Times: frame i at i / rate (the last one at the plan's end), so in order and evenly spaced.
     const WalkPlan plan(planInputs(g.robot, g.parameters));
     for (size_t i = 0; i < n && !p.full(); ++i) {
@@ -124,70 +186,27 @@ QString checkGait(const Gait& g, const QString& fileLabel)
                       .arg(i)
                       .arg(formatValue(g.parameters.rate), formatValue(t)));
     }
+}
+
+}  // namespace
+
+QString checkGait(const Gait& g, const QString& fileLabel)
+{
+    Problems p(fileLabel);
+    checkCountAndTimes(g, p);
     if (!p.text().isEmpty())
         return p.text();
+    const size_t n = g.frames.size();
 
     // Everything derived, recomputed from the times and angles.
     std::vector<GaitFrame> again = g.frames;
     QualityReport report;
     evaluateFrames(g.robot, g.parameters, again, report);
     const auto model = makeModel(g.robot);
-    const Eigen::VectorXd lower = model->lowerLimits(), upper = model->upperLimits();
-    const double tol = g.parameters.ik.tolerance, angleTol = g.parameters.ik.angleTolerance;
-    for (size_t i = 0; i < n && !p.full(); ++i) {
-        const GaitFrame& s = g.frames[i];
-        const GaitFrame& r = again[i];
-        for (int j = 0; j < s.angles.size(); ++j)
-            if (!(s.angles[j] >= lower[j] - kTolerance && s.angles[j] <= upper[j] + kTolerance))
-                p.add(QStringLiteral("frames[%1].angles_deg[%2]").arg(i).arg(j),
-                      formatConverted(s.angles[j] / kRadPerDeg),
-                      QStringLiteral("outside the joint's limits [%1, %2] degrees")
-                          .arg(formatConverted(lower[j] / kRadPerDeg), formatConverted(upper[j] / kRadPerDeg)));
-        if (s.phase != r.phase || s.step != r.step || s.stance != r.stance || !same(s.stanceX, r.stanceX))
-            p.add(frame(i, "phase"),
-                  QStringLiteral("%1, step %2, %3 stance at %4 m")
-                      .arg(phaseName(s.phase))
-                      .arg(s.step)
-                      .arg(sideName(s.stance), formatValue(s.stanceX)),
-                  QStringLiteral("the walk plan has %1, step %2, %3 stance at %4 m at %5 s")
-                      .arg(phaseName(r.phase))
-                      .arg(r.step)
-                      .arg(sideName(r.stance), formatValue(r.stanceX), formatValue(s.time)));
-        const auto point = [&](const char* key, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* what) {
-            if (!same(a, b))
-                p.add(frame(i, key), pair(a), QStringLiteral("%1 %2").arg(QLatin1String(what), pair(b)));
-        };
-        point("com", s.com, r.com, "the angles put the COM at");
-        point("swing", s.swing, r.swing, "the angles put the swing foot at");
-        point("com_ref", s.comRef, r.comRef, "the walk plan has");
-        point("swing_ref", s.swingRef, r.swingRef, "the walk plan has");
-        const auto value = [&](const char* key, double a, double b) {
-            if (!same(a, b))
-                p.add(frame(i, key), formatValue(a), QStringLiteral("recomputed: %1").arg(formatValue(b)));
-        };
-        value("zmp_ref_x", s.zmpRef, r.zmpRef);
-        value("zmp_x", s.zmp, r.zmp);
-        value("support_x[0]", s.supportMin, r.supportMin);
-        value("support_x[1]", s.supportMax, r.supportMax);
-        value("com_margin_m", s.comMargin, r.comMargin);
-        value("zmp_margin_m", s.zmpMargin, r.zmpMargin);
-        value("ankle_torque_nm", s.ankleTorque, r.ankleTorque);
-        // The solver's status against its own tolerance: the point errors recomputed, the angle error as stored.
-        const double pointError = std::max((r.com - r.comRef).norm(), (r.swing - r.swingRef).norm());
-        if (!same(s.residual, pointError))
-            p.add(frame(i, "residual_m"), formatValue(s.residual),
-                  QStringLiteral("the angles are %1 m from the targets").arg(formatValue(pointError)));
-        if (s.status == StopReason::Converged && pointError > tol * (1.0 + kTolerance))
-            p.add(frame(i, "status"), QStringLiteral("\"converged\""),
-                  QStringLiteral("the angles are %1 m from the targets, more than the tolerance %2 m")
-                      .arg(formatValue(pointError), formatValue(tol)));
-        if (s.status == StopReason::Converged && !(s.angleResidual <= angleTol * (1.0 + kTolerance)))
-            p.add(frame(i, "status"), QStringLiteral("\"converged\""),
-                  QStringLiteral("angle_residual_deg %1 is more than the angle tolerance %2 degrees")
-                      .arg(formatConverted(s.angleResidual / kRadPerDeg), formatConverted(angleTol / kRadPerDeg)));
-        if (s.angleResidual < 0.0 || s.residual < 0.0)
-            p.add(frame(i, "residual_m"), formatValue(s.residual), QStringLiteral("a residual is never negative"));
-    }
+    const FrameCheck check{model->lowerLimits(), model->upperLimits(), g.parameters.ik.tolerance,
+                           g.parameters.ik.angleTolerance};
+    for (size_t i = 0; i < n && !p.full(); ++i)
+        checkFrame(p, i, g.frames[i], again[i], check);
     if (!p.text().isEmpty())
         return p.text();
     checkReport(g.quality, report, p);
