@@ -26,14 +26,11 @@ QString fallText(const SimReport& r)
         .arg(where);
 }
 
-}  // namespace
-
-QString simReportText(const SimResult& res, int frames)
+/// The run, the walk, the feet, the distance and the torso.
+void writeRun(QTextStream& t, const SimResult& res, int frames)
 {
     const SimReport& r = res.report;
     const SimSettings& s = res.settings;
-    QString out;
-    QTextStream t(&out);
     // Box2D's line as it always was; MuJoCo's names its world and has no iterations or scale to show.
     const QString engine =
         s.engine == SimEngine::MuJoCo
@@ -66,6 +63,10 @@ QString simReportText(const SimResult& res, int frames)
              .arg(r.maxTorsoPitch / kDeg, 0, 'f', 2)
              .arg(r.maxTorsoPitchTime, 0, 'f', 2)
              .arg(r.planMaxTorsoPitch / kDeg, 0, 'f', 2);
+}
+
+void writeSlip(QTextStream& t, const SimReport& r)
+{
     // The stance foot's slip per step: every step for a short walk, the worst and the mean for a long one.
     QStringList slips;
     const SimStepReport* worst = nullptr;
@@ -87,6 +88,11 @@ QString simReportText(const SimResult& res, int frames)
                  .arg(worst->step)
                  .arg(sideName(worst->stance), mm(sum / double(r.steps.size()), 2))
                  .arg(r.steps.size());
+}
+
+/// The servos' table, the COM and ZMP against the plan, the engine's pace.
+void writeServosAndErrors(QTextStream& t, const SimReport& r, const SimSettings& s)
+{
     t << "servos      joint        max torque / stall      at stall    tracking error RMS / max    work\n";
     for (const SimJointReport& j : r.joints)
         t << QStringLiteral("            %1 %2 / %3 N m (%4%)  %5 s    %6 / %7 deg           %8 J\n")
@@ -112,6 +118,11 @@ QString simReportText(const SimResult& res, int frames)
              .arg(simulated, 0, 'f', 2)
              .arg(r.wallMs, 0, 'f', 1)
              .arg(r.wallMs > 0.0 ? simulated * 1000.0 / r.wallMs : 0.0, 0, 'f', 0);
+}
+
+/// A line per check, then the result.
+void writeVerdict(QTextStream& t, const SimReport& r)
+{
     QStringList failed;
     for (const SimCheck& c : r.checks) {
         const bool atLeast = c.name == QLatin1String("distance");
@@ -138,6 +149,18 @@ QString simReportText(const SimResult& res, int frames)
     else
         t << "result      NOT OK: " << failed.join(QStringLiteral(", ")) << " failed; went " << went
           << (r.fell ? QStringLiteral("; ") + fallText(r) : QString()) << '\n';
+}
+
+}  // namespace
+
+QString simReportText(const SimResult& res, int frames)
+{
+    QString out;
+    QTextStream t(&out);
+    writeRun(t, res, frames);
+    writeSlip(t, res.report);
+    writeServosAndErrors(t, res.report, res.settings);
+    writeVerdict(t, res.report);
     t.flush();
     return out;
 }
