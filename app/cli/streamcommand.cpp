@@ -48,54 +48,9 @@ int dumpFrames(const LinkSettings& s, const ServoTable& table, const LinkTrack& 
     }
     return ExitConverged;
 }
-}  // namespace
-
-int runStream(const QStringList& arguments)
+/// --speed and --loop.
+PlayOptions playOptionsFrom(const QCommandLineParser& p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral(
-        "Stream a gait to a servo controller: a ramp from the present pose (read where the protocol can, else the "
-        "home pose: every joint at 0) to the first frame, every frame at the gait's rate x --speed, --loop times, then "
-        "a ramp to the first frame's pose. A frame outside a calibrated range is held (never sent), a step faster "
-        "than a joint's max speed slowed; both are reported. Ctrl-C is an emergency stop (torque off on "
-        "Dynamixels, else the last pose held). A gait that does not fit the line (more than 80% of what the baud rate "
-        "carries) is refused, naming the rate that would fit; a flagged gait needs --force. docs/robot-link.md.\n"
-        "Exit codes: 0 every frame streamed (or dumped), 1 stopped early (error, emergency stop, Ctrl-C) or frames "
-        "held or skipped, with the reason on stderr, 2 bad input."));
-    p.addPositionalArgument(QStringLiteral("stream"), QStringLiteral("The command."));
-    p.addOptions({
-        {QStringLiteral("gait"), QStringLiteral("Gait file (.json, written by `gaitswarm-cli gait --out`)."),
-         QStringLiteral("FILE")},
-        {QStringLiteral("robot"),
-         QStringLiteral("Robot file (calibration: docs/robot-file.md). Default: the robot stored in the gait file."),
-         QStringLiteral("FILE")},
-        {QStringLiteral("speed"), QStringLiteral("Frame rate factor, (0, 10] (default 1)."), QStringLiteral("F")},
-        {QStringLiteral("loop"), QStringLiteral("Play the gait N times back to back (default 1)."),
-         QStringLiteral("N")},
-        {QStringLiteral("dry-run"),
-         QStringLiteral("Open no port: print every frame's bytes in hex, one line per frame, after its time (s).")},
-        {QStringLiteral("force"),
-         QStringLiteral("Stream a flagged gait (frames that did not converge or are unstable: the robot may fall).")},
-    });
-    addLinkOptions(p, kProtocols);
-    if (!parseArguments(p, arguments))
-        return ExitConverged;
-    rejectExtraArguments(p);
-    if (!p.isSet(QStringLiteral("gait")))
-        throw BadInput{QStringLiteral("--gait FILE.json is required")};
-    const bool dry = p.isSet(QStringLiteral("dry-run"));
-    if (!dry && !p.isSet(QStringLiteral("port")))
-        throw BadInput{QStringLiteral("--port PATH is required (or --dry-run)")};
-    const GaitLoad g = loadGaitJson(p.value(QStringLiteral("gait")));
-    if (!g.gait)
-        throw BadInput{g.error};
-    RobotDescription robot = g.gait->robot;
-    QString robotLabel = p.value(QStringLiteral("gait"));
-    if (p.isSet(QStringLiteral("robot"))) {
-        robot = robotFrom(p);
-        robotLabel = p.value(QStringLiteral("robot"));
-    }
-    const LinkSettings s = linkSettingsFrom(p, kProtocols, robot, robotLabel);
     PlayOptions o;
     if (p.isSet(QStringLiteral("speed"))) {
         o.speed = parseNumber(QStringLiteral("speed"), p.value(QStringLiteral("speed")));
@@ -104,25 +59,13 @@ int runStream(const QStringList& arguments)
     }
     if (p.isSet(QStringLiteral("loop")))
         o.loops = int(parseInteger(QStringLiteral("loop"), p.value(QStringLiteral("loop")), 1, 1000000));
-    const LinkTrack track = trackFromGait(*g.gait);
-    const ServoTableBuild table = ServoTable::build(robot, s.protocol);  // linkSettingsFrom() checked that it builds
-    for (size_t k = 0; k < track.poses.size(); ++k)
-        if (track.poses[k].size() != table.table->dof())
-            throw BadInput{QStringLiteral("%1: frame %2 has %3 angles, the robot %4 has a different joint count")
-                               .arg(p.value(QStringLiteral("gait")))
-                               .arg(k)
-                               .arg(track.poses[k].size())
-                               .arg(robotLabel)};
-    // A dry run makes the same refusals as the stream (a flagged gait without --force, a gait the baud rate cannot
-    // carry), so that it says what the stream would do; `export` asks the same function.
-    const QualityReport& q = g.gait->quality;
-    const StreamCheck check{p.isSet(QStringLiteral("force")), s.baud > 0 ? s.baud : protocolDefaultBaud(s.protocol),
-                            s.maestroMultipleTargets};
-    if (const QString e = streamRefusal(*g.gait, track, *table.table, o, check, p.value(QStringLiteral("gait")));
-        !e.isEmpty())
-        throw BadInput{e};
-    if (dry)
-        return dumpFrames(s, *table.table, track, o);
+    return o;
+}
+
+/// Streams `track` on the port of `s`, Ctrl-C an emergency stop; the exit code (`q`: the gait's report, for the
+/// --force line).
+int playLive(const LinkSettings& s, const LinkTrack& track, const PlayOptions& o, const QualityReport& q)
+{
     if (!q.ok())
         QTextStream(terminal(stderr)) << QStringLiteral(
                                              "--force: streaming a flagged gait (%1 frames not converged, %2 "
@@ -182,6 +125,77 @@ int runStream(const QStringList& arguments)
         why = QStringLiteral("%1 frames held, %2 skipped").arg(report.framesHeld).arg(report.framesSkipped);
     err << "gaitswarm-cli: stopped early or incomplete: " << why << '\n';
     return ExitNotConverged;
+}
+
+}  // namespace
+
+int runStream(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Stream a gait to a servo controller: a ramp from the present pose (read where the protocol can, else the "
+        "home pose: every joint at 0) to the first frame, every frame at the gait's rate x --speed, --loop times, then "
+        "a ramp to the first frame's pose. A frame outside a calibrated range is held (never sent), a step faster "
+        "than a joint's max speed slowed; both are reported. Ctrl-C is an emergency stop (torque off on "
+        "Dynamixels, else the last pose held). A gait that does not fit the line (more than 80% of what the baud rate "
+        "carries) is refused, naming the rate that would fit; a flagged gait needs --force. docs/robot-link.md.\n"
+        "Exit codes: 0 every frame streamed (or dumped), 1 stopped early (error, emergency stop, Ctrl-C) or frames "
+        "held or skipped, with the reason on stderr, 2 bad input."));
+    p.addPositionalArgument(QStringLiteral("stream"), QStringLiteral("The command."));
+    p.addOptions({
+        {QStringLiteral("gait"), QStringLiteral("Gait file (.json, written by `gaitswarm-cli gait --out`)."),
+         QStringLiteral("FILE")},
+        {QStringLiteral("robot"),
+         QStringLiteral("Robot file (calibration: docs/robot-file.md). Default: the robot stored in the gait file."),
+         QStringLiteral("FILE")},
+        {QStringLiteral("speed"), QStringLiteral("Frame rate factor, (0, 10] (default 1)."), QStringLiteral("F")},
+        {QStringLiteral("loop"), QStringLiteral("Play the gait N times back to back (default 1)."),
+         QStringLiteral("N")},
+        {QStringLiteral("dry-run"),
+         QStringLiteral("Open no port: print every frame's bytes in hex, one line per frame, after its time (s).")},
+        {QStringLiteral("force"),
+         QStringLiteral("Stream a flagged gait (frames that did not converge or are unstable: the robot may fall).")},
+    });
+    addLinkOptions(p, kProtocols);
+    if (!parseArguments(p, arguments))
+        return ExitConverged;
+    rejectExtraArguments(p);
+    if (!p.isSet(QStringLiteral("gait")))
+        throw BadInput{QStringLiteral("--gait FILE.json is required")};
+    const bool dry = p.isSet(QStringLiteral("dry-run"));
+    if (!dry && !p.isSet(QStringLiteral("port")))
+        throw BadInput{QStringLiteral("--port PATH is required (or --dry-run)")};
+    const GaitLoad g = loadGaitJson(p.value(QStringLiteral("gait")));
+    if (!g.gait)
+        throw BadInput{g.error};
+    RobotDescription robot = g.gait->robot;
+    QString robotLabel = p.value(QStringLiteral("gait"));
+    if (p.isSet(QStringLiteral("robot"))) {
+        robot = robotFrom(p);
+        robotLabel = p.value(QStringLiteral("robot"));
+    }
+    const LinkSettings s = linkSettingsFrom(p, kProtocols, robot, robotLabel);
+    const PlayOptions o = playOptionsFrom(p);
+    const LinkTrack track = trackFromGait(*g.gait);
+    const ServoTableBuild table = ServoTable::build(robot, s.protocol);  // linkSettingsFrom() checked that it builds
+    for (size_t k = 0; k < track.poses.size(); ++k)
+        if (track.poses[k].size() != table.table->dof())
+            throw BadInput{QStringLiteral("%1: frame %2 has %3 angles, the robot %4 has a different joint count")
+                               .arg(p.value(QStringLiteral("gait")))
+                               .arg(k)
+                               .arg(track.poses[k].size())
+                               .arg(robotLabel)};
+    // A dry run makes the same refusals as the stream (a flagged gait without --force, a gait the baud rate cannot
+    // carry), so that it says what the stream would do; `export` asks the same function.
+    const QualityReport& q = g.gait->quality;
+    const StreamCheck check{p.isSet(QStringLiteral("force")), s.baud > 0 ? s.baud : protocolDefaultBaud(s.protocol),
+                            s.maestroMultipleTargets};
+    if (const QString e = streamRefusal(*g.gait, track, *table.table, o, check, p.value(QStringLiteral("gait")));
+        !e.isEmpty())
+        throw BadInput{e};
+    if (dry)
+        return dumpFrames(s, *table.table, track, o);
+    return playLive(s, track, o, q);
 }
 
 }  // namespace gs::cli
