@@ -35,6 +35,38 @@ Side parseStance(const QCommandLineParser& p)
     throw BadInput{QStringLiteral("--stance %1: expected left or right").arg(v)};
 }
 
+/// The goal the options give: --target (of --point), --com and every --angle.
+IkGoal goalFrom(const QCommandLineParser& p, const RobotDescription& robot)
+{
+    IkGoal goal;
+    QString pointName;
+    if (p.isSet(QStringLiteral("target"))) {
+        pointName = p.isSet(QStringLiteral("point")) ? p.value(QStringLiteral("point"))
+                    : robot.type == RobotType::Biped ? QStringLiteral("swing_foot")
+                                                     : QStringLiteral("tip");
+        goal.points.push_back({pointName, parsePoint(QStringLiteral("target"), p.value(QStringLiteral("target")))});
+    } else if (p.isSet(QStringLiteral("point"))) {
+        throw BadInput{QStringLiteral("--point %1 needs --target X,Y").arg(p.value(QStringLiteral("point")))};
+    }
+    if (p.isSet(QStringLiteral("com")))
+        goal.points.push_back(
+            {QStringLiteral("com"), parsePoint(QStringLiteral("com"), p.value(QStringLiteral("com")))});
+    for (const QString& a : p.values(QStringLiteral("angle"))) {
+        const qsizetype eq = a.indexOf(u'=');
+        if (eq <= 0)
+            throw BadInput{QStringLiteral("--angle %1: expected NAME=DEG, e.g. torso_pitch=0").arg(a)};
+        bool ok = false;
+        const double deg = a.mid(eq + 1).trimmed().toDouble(&ok);
+        if (!ok || !std::isfinite(deg))
+            throw BadInput{QStringLiteral("--angle %1: the angle is not a finite number of degrees").arg(a)};
+        goal.angles.push_back({a.left(eq), degToRad(deg)});
+    }
+    if (goal.points.empty() && goal.angles.empty())
+        throw BadInput{
+            QStringLiteral("nothing to solve: give --target X,Y (and --point NAME), --com X,Y or --angle NAME=DEG")};
+    return goal;
+}
+
 }  // namespace
 
 int runSolve(const QStringList& arguments)
@@ -75,32 +107,7 @@ int runSolve(const QStringList& arguments)
     const Side stance = parseStance(p);
     const auto model = makeModel(robot, stance);
 
-    IkGoal goal;
-    QString pointName;
-    if (p.isSet(QStringLiteral("target"))) {
-        pointName = p.isSet(QStringLiteral("point")) ? p.value(QStringLiteral("point"))
-                    : robot.type == RobotType::Biped ? QStringLiteral("swing_foot")
-                                                     : QStringLiteral("tip");
-        goal.points.push_back({pointName, parsePoint(QStringLiteral("target"), p.value(QStringLiteral("target")))});
-    } else if (p.isSet(QStringLiteral("point"))) {
-        throw BadInput{QStringLiteral("--point %1 needs --target X,Y").arg(p.value(QStringLiteral("point")))};
-    }
-    if (p.isSet(QStringLiteral("com")))
-        goal.points.push_back(
-            {QStringLiteral("com"), parsePoint(QStringLiteral("com"), p.value(QStringLiteral("com")))});
-    for (const QString& a : p.values(QStringLiteral("angle"))) {
-        const qsizetype eq = a.indexOf(u'=');
-        if (eq <= 0)
-            throw BadInput{QStringLiteral("--angle %1: expected NAME=DEG, e.g. torso_pitch=0").arg(a)};
-        bool ok = false;
-        const double deg = a.mid(eq + 1).trimmed().toDouble(&ok);
-        if (!ok || !std::isfinite(deg))
-            throw BadInput{QStringLiteral("--angle %1: the angle is not a finite number of degrees").arg(a)};
-        goal.angles.push_back({a.left(eq), degToRad(deg)});
-    }
-    if (goal.points.empty() && goal.angles.empty())
-        throw BadInput{
-            QStringLiteral("nothing to solve: give --target X,Y (and --point NAME), --com X,Y or --angle NAME=DEG")};
+    const IkGoal goal = goalFrom(p, robot);
 
     IkSolver solver(model, settings);
     // A solve at the bounds (1000 particles, 100000 iterations) takes minutes: progress on stderr, Ctrl-C stops it
