@@ -127,9 +127,12 @@ QJsonObject simSettingsToJson(const SimSettings& s)
             {QStringLiteral("verdict"), verdict}};
 }
 
-QJsonObject simReportToJson(const SimReport& r)
+namespace {
+
+/// Each servo's figures; `over` gets the joints over their stall torque.
+QJsonArray jointsToJson(const SimReport& r, QJsonArray& over)
 {
-    QJsonArray joints, over;
+    QJsonArray joints;
     for (const SimJointReport& j : r.joints) {
         joints.append(QJsonObject{
             {QStringLiteral("joint"), j.servo.joint},
@@ -153,16 +156,13 @@ QJsonObject simReportToJson(const SimReport& r)
         if (j.overStall())
             over.append(j.servo.joint);
     }
-    QJsonArray steps;
-    for (const SimStepReport& s : r.steps)
-        steps.append(QJsonObject{{QStringLiteral("step"), s.step},
-                                 {QStringLiteral("stance"), sideName(s.stance)},
-                                 {QStringLiteral("slip_m"), s.slip}});
-    const auto foot = [](const SimFootReport& f) {
-        return QJsonObject{{QStringLiteral("off_while_planned_down_s"), f.offWhilePlannedDown},
-                           {QStringLiteral("on_while_planned_up_s"), f.onWhilePlannedUp}};
-    };
-    QJsonArray checks, failed;
+    return joints;
+}
+
+/// Each check; `failed` gets the names of those not met.
+QJsonArray checksToJson(const SimReport& r, QJsonArray& failed)
+{
+    QJsonArray checks;
     for (const SimCheck& c : r.checks) {
         checks.append(QJsonObject{{QStringLiteral("name"), c.name},
                                   {QStringLiteral("value"), jnum(c.value)},
@@ -173,6 +173,25 @@ QJsonObject simReportToJson(const SimReport& r)
         if (!c.met)
             failed.append(c.name);
     }
+    return checks;
+}
+
+}  // namespace
+
+QJsonObject simReportToJson(const SimReport& r)
+{
+    QJsonArray over, failed;
+    const QJsonArray joints = jointsToJson(r, over);
+    QJsonArray steps;
+    for (const SimStepReport& s : r.steps)
+        steps.append(QJsonObject{{QStringLiteral("step"), s.step},
+                                 {QStringLiteral("stance"), sideName(s.stance)},
+                                 {QStringLiteral("slip_m"), s.slip}});
+    const auto foot = [](const SimFootReport& f) {
+        return QJsonObject{{QStringLiteral("off_while_planned_down_s"), f.offWhilePlannedDown},
+                           {QStringLiteral("on_while_planned_up_s"), f.onWhilePlannedUp}};
+    };
+    const QJsonArray checks = checksToJson(r, failed);
     return {
         {QStringLiteral("ok"), r.ok()},
         {QStringLiteral("checks"), checks},
