@@ -18,13 +18,52 @@
 
 namespace gs::cli {
 
+namespace {
+
+/// --friction and the sim and sim.verdict fields, validated.
+SimSettings simSettingsFrom(const QCommandLineParser& p)
+{
+    SimSettings settings;
+    if (p.isSet(QStringLiteral("friction")))
+        settings.friction = parseNumber(QStringLiteral("friction"), p.value(QStringLiteral("friction")));
+    applyFieldOptions(p, simFields(), settings);
+    applyFieldOptions(p, simVerdictFields(), settings.verdict);
+    if (const QString e = settings.validate(); !e.isEmpty())
+        throw BadInput{e.startsWith(QLatin1String("sim.friction")) ? QStringLiteral("--friction: ") + e : e};
+    return settings;
+}
+
+/// The report on stdout: text, or one JSON object with --json.
+void printSimResult(const QCommandLineParser& p, const SimResult& res, const QString& gaitPath, const QString& out)
+{
+    QTextStream o2(terminal(stdout));
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonObject j = simReportToJson(res.report);
+        j.insert(QStringLiteral("gait_file"), gaitPath);
+        j.insert(QStringLiteral("robot"), res.robot.name);
+        j.insert(QStringLiteral("frames"), int(res.frames.size()));
+        j.insert(QStringLiteral("settings"), simSettingsToJson(res.settings));
+        j.insert(QStringLiteral("time_ms"), res.report.wallMs);
+        if (p.isSet(QStringLiteral("out")))
+            j.insert(QStringLiteral("file"), out);
+        o2 << QJsonDocument(j).toJson(QJsonDocument::Compact) << '\n';
+    } else {
+        o2 << simReportText(res, int(res.frames.size()));
+        if (p.isSet(QStringLiteral("out")))
+            o2 << "written     " << out << '\n';
+    }
+}
+
+}  // namespace
+
 int runSimulate(const QStringList& arguments)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
-        "Play a gait on a simulated robot (planar rigid bodies in Box2D, servos with speed and stall-torque limits) "
-        "and report whether it walked or fell, how its feet, torso and servos fared, and its COM and ZMP against "
-        "the plan (docs/simulation.md). Lateral balance is out of scope: the model is planar.\n"
+        "Play a gait on a simulated robot (rigid bodies in Box2D's plane, or MuJoCo's sagittal or free world: "
+        "--engine, --world; servos with speed and stall-torque limits) and report whether it walked or fell, how its "
+        "feet, torso and servos fared, and its COM and ZMP against the plan (docs/simulation.md). The walk is planar: "
+        "in the free world a robot without lateral balance falls sideways.\n"
         "The verdict is six checks, each with its value and limit: upright, distance, tracking, stall_torque, "
         "feet_down, no_fall (the options below set the limits).\n"
         "Exit codes: 0 every check met, 1 a check failed (the report names it; the file is still written), 2 bad "
@@ -58,13 +97,7 @@ int runSimulate(const QStringList& arguments)
         if (suffix != QLatin1String("csv") && suffix != QLatin1String("json"))
             throw BadInput{QStringLiteral("--out %1: the file must end in .csv or .json").arg(out)};
     }
-    SimSettings settings;
-    if (p.isSet(QStringLiteral("friction")))
-        settings.friction = parseNumber(QStringLiteral("friction"), p.value(QStringLiteral("friction")));
-    applyFieldOptions(p, simFields(), settings);
-    applyFieldOptions(p, simVerdictFields(), settings.verdict);
-    if (const QString e = settings.validate(); !e.isEmpty())
-        throw BadInput{e.startsWith(QLatin1String("sim.friction")) ? QStringLiteral("--friction: ") + e : e};
+    const SimSettings settings = simSettingsFrom(p);
     const QString gaitPath = p.value(QStringLiteral("gait"));
     if (p.isSet(QStringLiteral("out"))) {  // before any work: never over an input, a device or a missing folder
         std::vector<LabelledPath> inputs{{QStringLiteral("--gait"), gaitPath}};
@@ -92,22 +125,7 @@ int runSimulate(const QStringList& arguments)
     if (p.isSet(QStringLiteral("out")))
         if (const QString e = saveSim(res, out); !e.isEmpty())
             throw BadInput{e};
-    QTextStream o2(terminal(stdout));
-    if (p.isSet(QStringLiteral("json"))) {
-        QJsonObject j = simReportToJson(res.report);
-        j.insert(QStringLiteral("gait_file"), gaitPath);
-        j.insert(QStringLiteral("robot"), res.robot.name);
-        j.insert(QStringLiteral("frames"), int(res.frames.size()));
-        j.insert(QStringLiteral("settings"), simSettingsToJson(res.settings));
-        j.insert(QStringLiteral("time_ms"), res.report.wallMs);
-        if (p.isSet(QStringLiteral("out")))
-            j.insert(QStringLiteral("file"), out);
-        o2 << QJsonDocument(j).toJson(QJsonDocument::Compact) << '\n';
-    } else {
-        o2 << simReportText(res, int(res.frames.size()));
-        if (p.isSet(QStringLiteral("out")))
-            o2 << "written     " << out << '\n';
-    }
+    printSimResult(p, res, gaitPath, out);
     return res.report.ok() ? ExitConverged : ExitNotConverged;
 }
 
