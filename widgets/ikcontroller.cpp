@@ -1,6 +1,7 @@
 #include "ikcontroller.h"
 
 #include "base/units.h"
+#include "gait/gaitgenerator.h"
 #include "gait/walkplan.h"
 #include "kinematics/chainmodel.h"
 #include "kinematics/modelfactory.h"
@@ -134,15 +135,13 @@ void IkController::updateGoal()
     if (m_chain == IkChain::RobotLeg && robotPoint) {
         if (m_comGoal)
             m_goal.points.push_back({QStringLiteral("com"), m_comTarget});
-        // As every frame of a walk is posed: the torso upright and the swing sole level, with the walk's weights.
-        const GaitParameters& gait = m_model->project().gait;
-        const GaitWeights& w = gait.weights;
-        m_goal.angles = {{QStringLiteral("torso_pitch"), gait.torsoPitch, w.torso},
-                         {QStringLiteral("swing_sole"), 0.0, w.sole}};
-        // And, as a walk's first frame, a slight pull toward a symmetric crouch: of the poses that reach the target,
-        // the swarm keeps a natural one (the pull never decides convergence).
-        m_goal.reference = (Eigen::VectorXd(6) << 0.35, -0.7, 0.35, 0.35, -0.7, 0.35).finished();
-        m_goal.referenceWeight = w.continuity;
+        // As every frame of a walk is posed (walkFrameGoal): the torso upright and the swing sole level, with the
+        // walk's weights; and, as a walk's first frame, a slight pull toward the crouch it starts in: of the poses
+        // that reach the target, the swarm keeps a natural one (the pull never decides convergence).
+        const IkGoal walk = walkFrameGoal(m_model->project().gait);
+        m_goal.angles = walk.angles;
+        m_goal.reference = walkStartPose();
+        m_goal.referenceWeight = walk.referenceWeight;
     }
 }
 

@@ -37,12 +37,26 @@ constexpr double kNearLimit = degToRad(0.5);  // what "on a limit" means in the 
 
 int frameCount(const WalkPlan& plan, double rate) { return int(std::floor(plan.duration() * rate + 1e-9)) + 1; }
 
-/// A slight symmetric crouch: the first frame's starting guess and reference.
-Eigen::VectorXd crouch()
+/// Frame i of the walk: what the solver gave for the plan's targets at time t in phase `ph`.
+GaitFrame frameOf(double t, const PhaseSpan& ph, const IkGoal& goal, const IkResult& r)
 {
-    Eigen::VectorXd q(BipedModel::kDof);
-    q << 0.35, -0.7, 0.35, 0.35, -0.7, 0.35;
-    return q;
+    GaitFrame f;
+    f.time = t;
+    f.angles = r.angles;
+    f.status = r.status;
+    f.residual = r.residual;
+    f.angleResidual = r.angleResidual;
+    f.iterations = r.iterations;
+    f.evaluations = r.evaluations;
+    f.phase = ph.phase;
+    f.step = ph.step;
+    f.stance = ph.stance;
+    f.stanceX = ph.stanceX;
+    f.comRef = goal.points[0].target;
+    f.swingRef = goal.points[1].target;
+    f.com = r.achieved[0];
+    f.swing = r.achieved[1];
+    return f;
 }
 
 std::shared_ptr<const BipedModel> rooted(const RobotDescription& robot, const PhaseSpan& phase)
@@ -150,6 +164,24 @@ void evaluateFrames(const RobotDescription& robot, const GaitParameters& params,
         }
 }
 
+Eigen::VectorXd walkStartPose()
+{
+    Eigen::VectorXd q(BipedModel::kDof);
+    q << 0.35, -0.7, 0.35, 0.35, -0.7, 0.35;
+    return q;
+}
+
+IkGoal walkFrameGoal(const GaitParameters& params)
+{
+    const GaitWeights& w = params.weights;
+    IkGoal goal;
+    goal.points = {{QStringLiteral("com"), {}, w.com}, {QStringLiteral("swing_foot"), {}, w.swing}};
+    goal.angles = {{QStringLiteral("torso_pitch"), params.torsoPitch, w.torso},
+                   {QStringLiteral("swing_sole"), 0.0, w.sole}};
+    goal.referenceWeight = w.continuity;
+    return goal;
+}
+
 GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& params, const GaitControl& control)
 {
     const auto t0 = std::chrono::steady_clock::now();
@@ -169,11 +201,7 @@ GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& pa
     gait.frames.reserve(size_t(n));
 
     const GaitWeights& w = params.weights;
-    IkGoal goal;
-    goal.points = {{QStringLiteral("com"), {}, w.com}, {QStringLiteral("swing_foot"), {}, w.swing}};
-    goal.angles = {{QStringLiteral("torso_pitch"), params.torsoPitch, w.torso},
-                   {QStringLiteral("swing_sole"), 0.0, w.sole}};
-    goal.referenceWeight = w.continuity;
+    IkGoal goal = walkFrameGoal(params);
 
     PsoControl pso;
     pso.stop = control.stop;
@@ -182,7 +210,7 @@ GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& pa
         pso.snapshotIntervalMs = control.snapshotIntervalMs;
         pso.onSnapshot = [&](const SwarmSnapshot& s) { control.onSnapshot(frameIndex, s); };
     }
-    Eigen::VectorXd previous = crouch();
+    Eigen::VectorXd previous = walkStartPose();
     const PhaseSpan* rootPhase = nullptr;
     std::unique_ptr<IkSolver> solver;
     for (int i = 0; i < n; ++i) {
@@ -212,23 +240,7 @@ GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& pa
             out.error = QStringLiteral("frame at t = %1 s cannot be posed: %2").arg(t).arg(r.message);
             return out;
         }
-        GaitFrame f;
-        f.time = t;
-        f.angles = r.angles;
-        f.status = r.status;
-        f.residual = r.residual;
-        f.angleResidual = r.angleResidual;
-        f.iterations = r.iterations;
-        f.evaluations = r.evaluations;
-        f.phase = ph.phase;
-        f.step = ph.step;
-        f.stance = ph.stance;
-        f.stanceX = ph.stanceX;
-        f.comRef = goal.points[0].target;
-        f.swingRef = goal.points[1].target;
-        f.com = r.achieved[0];
-        f.swing = r.achieved[1];
-        gait.frames.push_back(f);
+        gait.frames.push_back(frameOf(t, ph, goal, r));
         if (control.onFrame)
             control.onFrame(gait.frames.back(), i, n);
         previous = r.angles;

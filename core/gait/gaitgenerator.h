@@ -5,6 +5,7 @@
 
 #include "gait/gaitframe.h"
 #include "gait/gaitparameters.h"
+#include "ik/ikgoal.h"
 #include "kinematics/robotdescription.h"
 #include "pso/swarm.h"
 
@@ -40,6 +41,13 @@ struct GaitOutcome {
     QString error;       ///< bad parameters or robot, one line per problem (no file named)
     FieldErrors errors;  ///< the same as data ("gait.rate", "robot.links[0].length", ...)
 };
+/// The slight symmetric crouch a walk starts in (rad, robot joint order): its first frame's starting guess and
+/// reference, and the IK playground's.
+Eigen::VectorXd walkStartPose();
+/// How every frame of a walk is posed, points first: the COM and the swing foot (their targets set per frame), the
+/// torso at gait.torso_pitch and the swing sole level, each with the walk's weight; the continuity weight pulls
+/// toward the reference. The IK playground poses the leg the same way.
+IkGoal walkFrameGoal(const GaitParameters& parameters);
 
 GaitOutcome generateGait(const RobotDescription& robot, const GaitParameters& parameters,
                          const GaitControl& control = {});
