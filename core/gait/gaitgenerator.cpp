@@ -77,6 +77,55 @@ double maxPointJump(const BipedModel& a, const BipedModel& b, const Eigen::Vecto
     return jump;
 }
 
+/// Each frame's phase, achieved COM and swing foot (from its angles), plan targets and support polygon; the stance
+/// ankles, for the ankle torque. A frame never posed gets NaN angles and InvalidInput.
+std::vector<Eigen::Vector2d> poseFrames(const RobotDescription& robot, const WalkPlan& plan,
+                                        std::vector<GaitFrame>& frames)
+{
+    const int n = int(frames.size());
+    const int dof = BipedModel::kDof;
+    std::vector<Eigen::Vector2d> stanceAnkle(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        GaitFrame& f = frames[size_t(i)];
+        if (f.angles.size() != dof || !f.angles.allFinite()) {  // never posed: report, never evaluate
+            f.angles = Eigen::VectorXd::Constant(dof, std::nan(""));
+            f.status = StopReason::InvalidInput;
+        }
+        const PhaseSpan& ph = plan.phaseAt(f.time);
+        f.phase = ph.phase;
+        f.step = ph.step;
+        f.stance = ph.stance;
+        f.stanceX = ph.stanceX;
+        const BipedModel model(robot.biped, ph.stance, {ph.stanceX, 0.0});
+        const auto pose = model.pose(f.angles.allFinite() ? f.angles : Eigen::VectorXd::Zero(dof));
+        f.com = pose.com();
+        f.swing = pose.point(model, QStringLiteral("swing_foot"));
+        stanceAnkle[size_t(i)] = pose.point(model, QStringLiteral("stance_ankle"));
+        f.comRef = plan.com(f.time);
+        f.swingRef = plan.swingFoot(f.time);
+        f.zmpRef = plan.zmp(f.time);
+        const auto [lo, hi] = plan.supportPolygon(f.time);
+        f.supportMin = lo;
+        f.supportMax = hi;
+    }
+    return stanceAnkle;
+}
+
+/// The largest jump of a model point where the stance foot changes (the chain re-rooted at the other foot).
+double maxRerootJump(const RobotDescription& robot, const WalkPlan& plan, const std::vector<GaitFrame>& frames)
+{
+    double jump = 0.0;
+    for (int i = 1; i < int(frames.size()); ++i)
+        if (frames[size_t(i)].stance != frames[size_t(i - 1)].stance) {
+            const PhaseSpan& before = plan.phaseAt(frames[size_t(i - 1)].time);
+            const PhaseSpan& after = plan.phaseAt(frames[size_t(i)].time);
+            const BipedModel a(robot.biped, before.stance, {before.stanceX, 0.0});
+            const BipedModel b(robot.biped, after.stance, {after.stanceX, 0.0});
+            jump = std::max(jump, maxPointJump(a, b, frames[size_t(i - 1)].angles));
+        }
+    return jump;
+}
+
 }  // namespace
 
 void evaluateFrames(const RobotDescription& robot, const GaitParameters& params, std::vector<GaitFrame>& frames,
@@ -96,30 +145,7 @@ void evaluateFrames(const RobotDescription& robot, const GaitParameters& params,
         q.minComMargin = q.minZmpMargin = 0.0;
         return;
     }
-    std::vector<Eigen::Vector2d> stanceAnkle(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        GaitFrame& f = frames[size_t(i)];
-        if (f.angles.size() != model0->dof() || !f.angles.allFinite()) {  // never posed: report, never evaluate
-            f.angles = Eigen::VectorXd::Constant(model0->dof(), std::nan(""));
-            f.status = StopReason::InvalidInput;
-        }
-        const PhaseSpan& ph = plan.phaseAt(f.time);
-        f.phase = ph.phase;
-        f.step = ph.step;
-        f.stance = ph.stance;
-        f.stanceX = ph.stanceX;
-        const BipedModel model(robot.biped, ph.stance, {ph.stanceX, 0.0});
-        const auto pose = model.pose(f.angles.allFinite() ? f.angles : Eigen::VectorXd::Zero(model0->dof()));
-        f.com = pose.com();
-        f.swing = pose.point(model, QStringLiteral("swing_foot"));
-        stanceAnkle[size_t(i)] = pose.point(model, QStringLiteral("stance_ankle"));
-        f.comRef = plan.com(f.time);
-        f.swingRef = plan.swingFoot(f.time);
-        f.zmpRef = plan.zmp(f.time);
-        const auto [lo, hi] = plan.supportPolygon(f.time);
-        f.supportMin = lo;
-        f.supportMax = hi;
-    }
+    const std::vector<Eigen::Vector2d> stanceAnkle = poseFrames(robot, plan, frames);
     for (int i = 0; i < n; ++i) {
         GaitFrame& f = frames[size_t(i)];
         // COM acceleration of the achieved motion by central differences (one-sided at the ends).
@@ -154,14 +180,7 @@ void evaluateFrames(const RobotDescription& robot, const GaitParameters& params,
         }
     }
     q.maxJointSpeed = q.maxJointStep / dt;
-    for (int i = 1; i < n; ++i)
-        if (frames[size_t(i)].stance != frames[size_t(i - 1)].stance) {
-            const PhaseSpan& before = plan.phaseAt(frames[size_t(i - 1)].time);
-            const PhaseSpan& after = plan.phaseAt(frames[size_t(i)].time);
-            const BipedModel a(robot.biped, before.stance, {before.stanceX, 0.0});
-            const BipedModel b(robot.biped, after.stance, {after.stanceX, 0.0});
-            q.maxRerootJump = std::max(q.maxRerootJump, maxPointJump(a, b, frames[size_t(i - 1)].angles));
-        }
+    q.maxRerootJump = maxRerootJump(robot, plan, frames);
 }
 
 Eigen::VectorXd walkStartPose()
