@@ -22,29 +22,39 @@ QString keyframePath(size_t i, const char* field)
 /// The rules between keyframes and against the walk, for keyframes whose own fields are valid in a walk whose
 /// scalar fields are, in order: step in the walk, distinct phases, the sole over the ground. The first rule broken
 /// stops the later ones; each keyframe is named at most once a rule.
-FieldErrors keyframeRules(const GaitParameters& g)
+/// The keyframes' indices by the steps they shape, each sorted by phase: every step's; each step's own; and, for a
+/// step with keyframes of its own, those with every step's.
+struct KeyframeSets {
+    std::vector<size_t> every;
+    std::vector<std::vector<size_t>> own, merged;
+};
+
+KeyframeSets keyframeSets(const GaitParameters& g)
 {
     const std::vector<SwingKeyframe>& ks = g.keyframes;
-    FieldErrors e;
-    for (size_t i = 0; i < ks.size(); ++i)
-        if (ks[i].step > g.steps)
-            e.push_back(
-                {keyframePath(i, "step"), formatValue(ks[i].step),
-                 QStringLiteral("must lie in [0, %1]: the walk has %1 steps (0 shapes every step)").arg(g.steps)});
-    if (!e.empty())
-        return e;
-
-    // Indices of the keyframes of every step and of each step's own, by phase.
     const auto byPhase = [&](size_t a, size_t b) {
         return ks[a].phase < ks[b].phase || (ks[a].phase == ks[b].phase && a < b);
     };
-    std::vector<size_t> every;
-    std::vector<std::vector<size_t>> own(size_t(g.steps));
+    KeyframeSets s;
+    s.own.resize(size_t(g.steps));
     for (size_t i = 0; i < ks.size(); ++i)
-        (ks[i].step == SwingKeyframe::kEveryStep ? every : own[size_t(ks[i].step - 1)]).push_back(i);
-    std::sort(every.begin(), every.end(), byPhase);
+        (ks[i].step == SwingKeyframe::kEveryStep ? s.every : s.own[size_t(ks[i].step - 1)]).push_back(i);
+    std::sort(s.every.begin(), s.every.end(), byPhase);
+    s.merged.resize(s.own.size());
+    for (size_t k = 0; k < s.own.size(); ++k) {
+        if (s.own[k].empty())
+            continue;
+        s.merged[k] = s.every;
+        s.merged[k].insert(s.merged[k].end(), s.own[k].begin(), s.own[k].end());
+        std::sort(s.merged[k].begin(), s.merged[k].end(), byPhase);
+    }
+    return s;
+}
 
-    // Two keyframes too close on one step: named at the later of the two in the file, once.
+/// Two keyframes too close on one step: named at the later of the two in the file, once.
+FieldErrors keyframeGaps(const std::vector<SwingKeyframe>& ks, const KeyframeSets& sets)
+{
+    FieldErrors e;
     std::vector<bool> reported(ks.size(), false);
     const auto checkGaps = [&](const std::vector<size_t>& set) {
         for (size_t n = 1; n < set.size(); ++n) {
@@ -64,21 +74,21 @@ FieldErrors keyframeRules(const GaitParameters& g)
                              .arg(shared)});
         }
     };
-    checkGaps(every);
-    std::vector<std::vector<size_t>> merged(own.size());
-    for (size_t k = 0; k < own.size(); ++k) {
-        if (own[k].empty())
-            continue;
-        merged[k] = every;
-        merged[k].insert(merged[k].end(), own[k].begin(), own[k].end());
-        std::sort(merged[k].begin(), merged[k].end(), byPhase);
-        checkGaps(merged[k]);
-    }
-    if (!e.empty())
-        return e;
+    checkGaps(sets.every);
+    for (size_t k = 0; k < sets.own.size(); ++k)
+        if (!sets.own[k].empty())
+            checkGaps(sets.merged[k]);
+    return e;
+}
 
-    // The swing sole over the ground: each distinct set of keyframes once, blamed on its keyframe nearest the
-    // lowest point.
+/// The swing sole over the ground: each distinct set of keyframes once, blamed on its keyframe nearest the lowest
+/// point.
+FieldErrors keyframeGround(const GaitParameters& g, const KeyframeSets& sets)
+{
+    const std::vector<SwingKeyframe>& ks = g.keyframes;
+    const std::vector<size_t>& every = sets.every;
+    const std::vector<std::vector<size_t>>&own = sets.own, &merged = sets.merged;
+    FieldErrors e;
     std::vector<bool> blamedBefore(ks.size(), false);
     const auto checkGround = [&](const std::vector<size_t>& set, int step) {
         std::vector<SwingKeyframe> frames;
@@ -108,6 +118,23 @@ FieldErrors keyframeRules(const GaitParameters& g)
         if (!own[k].empty())
             checkGround(merged[k], int(k) + 1);
     return e;
+}
+
+FieldErrors keyframeRules(const GaitParameters& g)
+{
+    const std::vector<SwingKeyframe>& ks = g.keyframes;
+    FieldErrors e;
+    for (size_t i = 0; i < ks.size(); ++i)
+        if (ks[i].step > g.steps)
+            e.push_back(
+                {keyframePath(i, "step"), formatValue(ks[i].step),
+                 QStringLiteral("must lie in [0, %1]: the walk has %1 steps (0 shapes every step)").arg(g.steps)});
+    if (!e.empty())
+        return e;
+    const KeyframeSets sets = keyframeSets(g);
+    if (FieldErrors gaps = keyframeGaps(ks, sets); !gaps.empty())
+        return gaps;
+    return keyframeGround(g, sets);
 }
 
 }  // namespace
