@@ -28,6 +28,55 @@ lipm::State hermite(double x0, double v0, double x1, double v1, double D, double
     return {h00 * x0 + h10 * D * v0 + h01 * x1 + h11 * D * v1, (d00 * x0 + d10 * D * v0 + d01 * x1 + d11 * D * v1) / D,
             (a00 * x0 + a10 * D * v0 + a01 * x1 + a11 * D * v1) / (D * D)};
 }
+/// A step's footprints: the stance foot's x, the swing foot's lift-off and landing x.
+struct Step {
+    Side stance;
+    double p, from, to;
+};
+
+/// The N steps of length L from feet side by side at x = 0, the right foot first; the last step closes the feet.
+std::vector<Step> footprints(int N, double L)
+{
+    std::vector<Step> steps;
+    double left = 0.0, right = 0.0;
+    for (int k = 1; k <= N; ++k) {
+        const Side swing = (k % 2 == 1) ? Side::Right : Side::Left;
+        double& sw = swing == Side::Right ? right : left;
+        const double st = swing == Side::Right ? left : right;
+        const double landing = (k < N) ? k * L : st;  // the last step closes the feet
+        steps.push_back({other(swing), st, sw, landing});
+        sw = landing;
+    }
+    return steps;
+}
+
+/// Swing offsets: one curve for the keyframes of every step, shared by the steps without their own, and one per
+/// step that has keyframes of its own; `offsetOf[k]` says which curve step k + 1 takes ([0] is the empty one).
+void swingOffsets(const std::vector<SwingKeyframe>& keyframes, int N, std::vector<SwingOffset>& offsets,
+                  std::vector<int>& offsetOf)
+{
+    const auto count = static_cast<size_t>(N);
+    offsets.emplace_back();
+    offsetOf.assign(count, 0);
+    std::vector<bool> own(count, false);
+    bool every = false;
+    for (const SwingKeyframe& k : keyframes) {
+        if (k.step == SwingKeyframe::kEveryStep)
+            every = true;
+        else if (k.step >= 1 && k.step <= N)
+            own[size_t(k.step - 1)] = true;
+    }
+    if (every) {
+        offsets.emplace_back(SwingOffset::ofStep(keyframes, -1));  // -1: no step's own, only every step's
+        offsetOf.assign(count, 1);
+    }
+    for (size_t k = 0; k < count; ++k)
+        if (own[k]) {
+            offsetOf[k] = int(offsets.size());
+            offsets.emplace_back(SwingOffset::ofStep(keyframes, int(k + 1)));
+        }
+}
+
 }  // namespace
 
 WalkPlan::WalkPlan(const PlanInputs& in)
@@ -39,21 +88,7 @@ WalkPlan::WalkPlan(const PlanInputs& in)
     const double tss = (1.0 - in.doubleSupportRatio) * in.period;
     const double tds = in.doubleSupportRatio * in.period;
 
-    // Footprints per step: stance x, swing lift-off x, swing landing x.
-    struct Step {
-        Side stance;
-        double p, from, to;
-    };
-    std::vector<Step> steps;
-    double left = 0.0, right = 0.0;
-    for (int k = 1; k <= N; ++k) {
-        const Side swing = (k % 2 == 1) ? Side::Right : Side::Left;
-        double& sw = swing == Side::Right ? right : left;
-        const double st = swing == Side::Right ? left : right;
-        const double landing = (k < N) ? k * L : st;  // the last step closes the feet
-        steps.push_back({other(swing), st, sw, landing});
-        sw = landing;
-    }
+    const std::vector<Step> steps = footprints(N, L);
 
     // Single-support COM boundaries. Between the stance feet of consecutive single supports (a gap g) the COM
     // travels a in the first, the double support's share in between, and a in the second. With the symmetric walk
@@ -119,27 +154,7 @@ WalkPlan::WalkPlan(const PlanInputs& in)
         push(ds, last ? in.settle : tds);
     }
 
-    // Swing offsets: one curve for the keyframes of every step, shared by the steps without their own, and one
-    // per step that has keyframes of its own.
-    m_offsets.emplace_back();
-    m_offsetOf.assign(count, 0);
-    std::vector<bool> own(count, false);
-    bool every = false;
-    for (const SwingKeyframe& k : in.keyframes) {
-        if (k.step == SwingKeyframe::kEveryStep)
-            every = true;
-        else if (k.step >= 1 && k.step <= N)
-            own[size_t(k.step - 1)] = true;
-    }
-    if (every) {
-        m_offsets.emplace_back(SwingOffset::ofStep(in.keyframes, -1));  // -1: no step's own, only every step's
-        m_offsetOf.assign(count, 1);
-    }
-    for (size_t k = 0; k < count; ++k)
-        if (own[k]) {
-            m_offsetOf[k] = int(m_offsets.size());
-            m_offsets.emplace_back(SwingOffset::ofStep(in.keyframes, int(k + 1)));
-        }
+    swingOffsets(in.keyframes, N, m_offsets, m_offsetOf);
 }
 
 const PhaseSpan& WalkPlan::phaseAt(double t) const
