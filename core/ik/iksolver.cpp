@@ -45,10 +45,8 @@ QString IkSolver::setLimits(const Eigen::VectorXd& lower, const Eigen::VectorXd&
     return QString();
 }
 
-IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Eigen::VectorXd* warmStart)
+QString IkSolver::takeGoal(const IkGoal& goal, const Eigen::VectorXd* warmStart)
 {
-    const auto t0 = std::chrono::steady_clock::now();
-    IkResult r;
     QString error = m_settingsError;
     if (error.isEmpty())
         error = m_swarm->error();
@@ -62,7 +60,46 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
         else if (!warmStart->allFinite())
             error = QStringLiteral("warm start has a non-finite angle");
     }
-    if (!error.isEmpty()) {
+    return error;
+}
+
+SwarmSnapshot IkSolver::snapshotOfOne(const IkResult& r)
+{
+    SwarmSnapshot snap;
+    snap.evaluations = m_problem.evaluationCount();
+    snap.bestFitness = r.fitness;
+    snap.positions = r.angles;
+    snap.fitness = Eigen::VectorXd::Constant(1, r.fitness);
+    snap.best = r.angles;
+    m_problem.modelPoints(snap.positions, snap.pointsX, snap.pointsY);
+    snap.bestPointsX = snap.pointsX.col(0);
+    snap.bestPointsY = snap.pointsY.col(0);
+    return snap;
+}
+
+PsoResult IkSolver::runSwarm(const PsoControl& control, RefinementHook& hook, const Eigen::VectorXd* warmStart)
+{
+    if (control.onSnapshot) {  // the same control, with every particle's model points added to each snapshot
+        PsoControl drawn = control;
+        drawn.onSnapshot = [&](const SwarmSnapshot& snap) {
+            SwarmSnapshot s = snap;
+            m_problem.modelPoints(s.positions, s.pointsX, s.pointsY);
+            Eigen::MatrixXd bx, by;
+            m_problem.modelPoints(s.best, bx, by);
+            s.bestPointsX = bx.col(0);
+            s.bestPointsY = by.col(0);
+            control.onSnapshot(s);
+        };
+        return m_swarm->run(drawn, &hook, warmStart);
+    }
+    return m_swarm->run(control, &hook, warmStart);
+}
+
+IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Eigen::VectorXd* warmStart)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    IkResult r;
+    if (const QString error = takeGoal(goal, warmStart); !error.isEmpty()) {
         r.status = StopReason::InvalidInput;
         r.message = error;
         return r;
@@ -100,37 +137,12 @@ IkResult IkSolver::solve(const IkGoal& goal, const PsoControl& control, const Ei
         r.refinements = hook.refinements();
         if (control.recordHistory)
             r.history = {r.fitness};
-        if (control.onSnapshot) {  // the one pose the solve used, drawn as a swarm of one
-            SwarmSnapshot snap;
-            snap.evaluations = m_problem.evaluationCount();
-            snap.bestFitness = r.fitness;
-            snap.positions = r.angles;
-            snap.fitness = Eigen::VectorXd::Constant(1, r.fitness);
-            snap.best = r.angles;
-            m_problem.modelPoints(snap.positions, snap.pointsX, snap.pointsY);
-            snap.bestPointsX = snap.pointsX.col(0);
-            snap.bestPointsY = snap.pointsY.col(0);
-            control.onSnapshot(snap);
-        }
+        if (control.onSnapshot)  // the one pose the solve used, drawn as a swarm of one
+            control.onSnapshot(snapshotOfOne(r));
         return finish(r, StopReason::Converged, proof, t0);
     }
 
-    PsoResult pr;
-    if (control.onSnapshot) {  // the same control, with every particle's model points added to each snapshot
-        PsoControl drawn = control;
-        drawn.onSnapshot = [&](const SwarmSnapshot& snap) {
-            SwarmSnapshot s = snap;
-            m_problem.modelPoints(s.positions, s.pointsX, s.pointsY);
-            Eigen::MatrixXd bx, by;
-            m_problem.modelPoints(s.best, bx, by);
-            s.bestPointsX = bx.col(0);
-            s.bestPointsY = by.col(0);
-            control.onSnapshot(s);
-        };
-        pr = m_swarm->run(drawn, &hook, warmStart);
-    } else {
-        pr = m_swarm->run(control, &hook, warmStart);
-    }
+    const PsoResult pr = runSwarm(control, hook, warmStart);
 
     if (hook.solved()) {
         r.angles = hook.solution();

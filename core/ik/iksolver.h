@@ -46,6 +46,13 @@ public:
     IkResult solve(const IkGoal& goal, const PsoControl& control = {}, const Eigen::VectorXd* warmStart = nullptr);
 
 private:
+    /// Sets the problem's goal and checks the warm start: why the solve cannot start (the settings', the swarm's,
+    /// the goal's or the warm start's problem), or empty.
+    QString takeGoal(const IkGoal& goal, const Eigen::VectorXd* warmStart);
+    /// The one pose a tracking solve used, as a swarm of one for the snapshot callback.
+    SwarmSnapshot snapshotOfOne(const IkResult& r);
+    /// The swarm's search, each snapshot given every particle's model points when the control wants snapshots.
+    PsoResult runSwarm(const PsoControl& control, RefinementHook& hook, const Eigen::VectorXd* warmStart);
     /// Fills in what every result carries (errors, achieved points, status, counts, time) for `r.angles`.
     IkResult& finish(IkResult& r, StopReason reason, const Reachability::Verdict& proof,
                      std::chrono::steady_clock::time_point t0);
