@@ -26,6 +26,7 @@ qt_add_library(gaitswarm_widgets STATIC
     plotrefresh.h plotrefresh.cpp
     qcustomplotinclude.h
     plotstyle.h plotstyle.cpp
+    plotrange.h plotrange.cpp
     convergenceplot.h convergenceplot.cpp
     gaitcurves.h gaitcurves.cpp
     gaitplots.h gaitplots.cpp
