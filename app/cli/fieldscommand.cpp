@@ -73,9 +73,8 @@ int runFields(const QStringList& arguments)
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
         "List every field of the project and gait files' \"gait\" and \"pso\" sections (with the built-in project's "
-        "defaults), the kinds of number a robot file holds and the simulation verdict's limits (`simulate`'s options): "
-        "type, "
-        "default, allowed range, unit, meaning."));
+        "defaults), the kinds of number a robot file holds, and the simulation's settings and verdict limits "
+        "(`simulate`'s options): type, default, allowed range, unit, meaning."));
     p.addPositionalArgument(QStringLiteral("fields"), QStringLiteral("The command."));
     p.addOption({QStringLiteral("markdown"), QStringLiteral("Print Markdown tables (the docs' field tables).")});
     if (!parseArguments(p, arguments))
@@ -84,10 +83,11 @@ int runFields(const QStringList& arguments)
     const bool md = p.isSet(QStringLiteral("markdown"));
     const Project project = defaultProject();
     QTextStream o(terminal(stdout));
-    QList<Row> gait, pso, robot, verdict;
+    QList<Row> gait, pso, robot, sim, verdict;
     addRows(gait, gaitFields(), project.gait);
     addRows(pso, psoFields(), project.gait.ik.pso);
     addRows(pso, ikFields(), project.gait.ik);
+    addRows(sim, simFields(), SimSettings());
     addRows(verdict, simVerdictFields(), SimSettings().verdict);
     for (const FieldInfo& f : robotNumbers())
         robot.push_back({QLatin1String(f.key), typeName(f), QLatin1String(f.unit), QString(), f.rangeText(),
@@ -95,6 +95,7 @@ int runFields(const QStringList& arguments)
     print(o, QStringLiteral("gait"), gait, md, true);
     print(o, QStringLiteral("pso"), pso, md, true);
     print(o, QStringLiteral("robot"), robot, md, false);
+    print(o, QStringLiteral("sim"), sim, md, true);
     print(o, QStringLiteral("sim.verdict"), verdict, md, true);
     return ExitConverged;
 }
