@@ -462,6 +462,10 @@ private Q_SLOTS:
         QCOMPARE(presets->currentText(), QStringLiteral("Preset: your own settings (apply one…)"));
         doc.model->undoStack()->undo();
         QCOMPARE(presets->currentText(), QStringLiteral("Preset: paper (apply another…)"));
+        // Back to the default before waiting: the paper's pure swarm makes every walk frame search 5000 iterations
+        // (minutes under the sanitizers); the newer walk supersedes that one.
+        presets->activated(presets->findData(QStringLiteral("gaitswarm")));
+        QCOMPARE(presets->currentText(), QStringLiteral("Preset: GaitSwarm default (apply another…)"));
         QVERIFY(settle(doc));
     }
 
