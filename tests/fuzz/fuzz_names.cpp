@@ -7,6 +7,8 @@
 
 #include "fuzzsupport.h"
 
+constexpr int kRows = 3;
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
     if (size == 0)
@@ -15,8 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const qsizetype n = qsizetype(size) - 1;
     const QString name =
         data[0] % 2 == 0 ? QString::fromUtf8(bytes, n) : QString(reinterpret_cast<const QChar*>(bytes), n / 2);
-    static const auto plain = gs::test::everyProgram(QStringLiteral("kit"), QStringLiteral("walk.json"), QString());
-    const auto named = gs::test::everyProgram(name, name, name);
+    // Plans of 3 rows a part: the names stand where they stand in the whole walk's programs, at a fraction of the cost.
+    static const auto plain =
+        gs::test::everyProgram(QStringLiteral("kit"), QStringLiteral("walk.json"), QString(), kRows);
+    const auto named = gs::test::everyProgram(name, name, name, kRows);
     for (qsizetype k = 0; k < plain.size(); ++k) {
         const QString why =
             gs::test::sameProgram(plain[k].text, named[k].text, plain[k].language,
@@ -27,8 +31,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const auto joints = gs::test::pythonStrings(named[2].text, "JOINTS");
     if (!joints || joints->size() != 6)
         gs::fuzz::finding("micropython", QStringLiteral("JOINTS does not read as six strings"));
-    for (qsizetype i = 0; i < joints->size(); ++i)
-        if (joints->at(i) != name + QString::number(i))
+    const QStringList& plainJoints = gs::test::basePlan(gs::ExportProtocol::Pwm).jointNames;
+    for (qsizetype i = 0; i < joints->size(); ++i)  // an empty name leaves the joints their own (renamed())
+        if (joints->at(i) != (name.isEmpty() ? plainJoints[i] : name + QString::number(i)))
             gs::fuzz::finding("micropython", QStringLiteral("JOINTS[%1] reads back as another name").arg(i));
     return 0;
 }

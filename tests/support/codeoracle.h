@@ -80,11 +80,26 @@ inline ExportPlan renamed(ExportPlan plan, const QString& robot, const QString& 
     return plan;
 }
 
-/// Every program the exporter writes, for the plan's names.
-inline QList<GeneratedProgram> everyProgram(const QString& robot, const QString& gait, const QString& joint)
+/// `plan` with at most `rows` rows of each of its ramps and frames (a small program for the fuzzer: the names'
+/// places are the same in it).
+inline ExportPlan trimmed(ExportPlan plan, int rows)
 {
-    const ExportPlan pwm = renamed(basePlan(ExportProtocol::Pwm), robot, gait, joint);
-    const ExportPlan maestro = renamed(basePlan(ExportProtocol::Maestro), robot, gait, joint);
+    for (ValueRows* r : {&plan.rampIn, &plan.frames, &plan.rampOut})
+        if (r->rows() > rows)
+            r->values.resize(size_t(rows) * size_t(r->width));
+    return plan;
+}
+
+/// Every program the exporter writes, for the plan's names; `maxRows` > 0 trims the plans (trimmed()).
+inline QList<GeneratedProgram> everyProgram(const QString& robot, const QString& gait, const QString& joint,
+                                            int maxRows = 0)
+{
+    const auto plan = [&](ExportProtocol p) {
+        ExportPlan named = renamed(basePlan(p), robot, gait, joint);
+        return maxRows > 0 ? trimmed(std::move(named), maxRows) : named;
+    };
+    const ExportPlan pwm = plan(ExportProtocol::Pwm);
+    const ExportPlan maestro = plan(ExportProtocol::Maestro);
     QString error;
     return {{"c-header", CodeLanguage::C, cHeaderText(pwm)},
             {"arduino", CodeLanguage::C, arduinoSketchText(pwm, ExportBoard::Uno, PwmDriver::Servo, &error)},
